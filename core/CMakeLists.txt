@@ -11,12 +11,13 @@ add_library(plugtherm_core STATIC
   learning/nfq_trainer.cc
   control/decision_cycle.cc
   control/retrainer.cc
+  control/controller_config_keys.cc
   storage/transitions_book.cc
   storage/model_registry.cc
 )
 find_package(ZLIB REQUIRED)
 target_include_directories(plugtherm_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(plugtherm_core PUBLIC Eigen3::Eigen fmt::fmt SQLite::SQLite3 PRIVATE ZLIB::ZLIB)
+target_link_libraries(plugtherm_core PUBLIC Eigen3::Eigen fmt::fmt SQLite::SQLite3 PkgConfig::TOMLPP PRIVATE ZLIB::ZLIB)
 # Eigen's own vectorisation only: no -march flags, so the same code builds for ARMv6.
 target_compile_definitions(plugtherm_core PUBLIC EIGEN_MPL2_ONLY)
 

@@ -22,6 +22,19 @@ TEST(AgentConfig, TheExampleLoadsAndValidates) {
   EXPECT_TRUE(ValidateAgentConfig(c).ok());
 }
 
+TEST(AgentConfig, NetworkShapeFromEncodingAndHiddenUnits) {
+  AgentConfig c;
+  ASSERT_TRUE(LoadAgentConfig(Write("action_encoding = \"action_input\"\nhidden_units = [12, 8]\n"), c).ok());
+  EXPECT_EQ(c.controller.network, (learning::MlpShape{5, {12, 8}, 1}));
+  c = {};
+  auto s = LoadAgentConfig(Write("hidden_units = [12, 0]\n"), c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("'hidden_units' must be an array"), std::string::npos) << s.message();
+  s = LoadAgentConfig(Write("action_encoding = \"both\"\n"), c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("'action_encoding'"), std::string::npos) << s.message();
+}
+
 TEST(AgentConfig, UnknownKeyIsNamed) {
   AgentConfig c;
   auto s = LoadAgentConfig(Write("zone_id = \"a\"\ntradeof = 0.3\n"), c);

@@ -7,10 +7,12 @@ add_executable(plugtherm-unit-tests
   ../core/learning/rprop_test.cc
   ../core/learning/running_scaler_test.cc
   ../core/learning/exploration_test.cc
+  ../core/learning/q_model_test.cc
   ../core/learning/q_model_codec_test.cc
   ../core/learning/nfq_trainer_test.cc
   ../core/control/rules_test.cc
   ../core/control/decision_cycle_test.cc
+  ../core/control/controller_config_keys_test.cc
   ../core/storage/transitions_book_test.cc
   ../core/util/clock_test.cc
   learning/controller_learns_test.cc

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <fmt/format.h>
 
+#include "core/control/controller_config_keys.h"
 #include "trainer_service/trainer_service.h"
 
 namespace {
@@ -20,7 +21,18 @@ int main(int argc, char** argv) {
   app.add_option("--state-dir", config.state_dir, "where book.sqlite and models.sqlite live");
   app.add_option("--workers", config.workers, "zones trained at once")->check(CLI::Range(1, 64));
   app.add_flag("--exit-with-parent", config.exit_with_parent, "stop when the parent process is gone (plugtherm-sim uses it)");
+  std::string controller_config;
+  app.add_option("--controller-config", controller_config,
+                 "TOML of controller keys; the NFQ settings must match the agents' (plugtherm-sim passes the same file)");
   CLI11_PARSE(app, argc, argv);
+  if (!controller_config.empty()) {
+    plugtherm::control::ControllerConfig cc;
+    if (auto s = plugtherm::control::LoadControllerConfig(controller_config, cc); !s.ok()) {
+      fmt::print(stderr, "plugtherm-trainer: {}\n", s.ToString());
+      return 2;
+    }
+    config.nfq = cc.nfq;
+  }
   auto service = plugtherm::trainer::TrainerService::Create(config);
   if (!service.ok()) {
     fmt::print(stderr, "plugtherm-trainer: {}\n", service.status().ToString());

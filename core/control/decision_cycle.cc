@@ -52,8 +52,9 @@ Result<std::unique_ptr<DecisionCycle>> DecisionCycle::Create(ControllerConfig co
     return Status::InvalidArgument(fmt::format("decision cycle: tradeoff {} outside 0..1", config.tradeoff));
   if (!(config.bounds.min_c <= config.bounds.max_c))
     return Status::InvalidArgument("decision cycle: set-point bounds min exceeds max");
-  if (config.network.inputs != learning::kStateSize || config.network.outputs != learning::kActionCount)
-    return Status::InvalidArgument("decision cycle: network must have 4 inputs and 3 outputs");
+  if (!learning::IsQNetworkShape(config.network))
+    return Status::InvalidArgument(
+        "decision cycle: network must have 4 inputs and 3 outputs, or 5 inputs (state and action) and 1 output");
   if (!(config.nfq.gamma >= 0 && config.nfq.gamma < 1))
     return Status::InvalidArgument("decision cycle: gamma must be in [0, 1)");
   std::unique_ptr<DecisionCycle> cycle(

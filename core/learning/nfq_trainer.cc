@@ -8,36 +8,38 @@ namespace {
 
 struct Batch {
   Eigen::MatrixXf states, next_states;  // kStateSize x N, raw
-  Eigen::MatrixXf action_mask;          // kActionCount x N, one-hot of the taken action
+  std::vector<int> actions;
   Eigen::VectorXf costs;
   std::vector<bool> terminal;
 };
 
 Batch ToBatch(const std::vector<TrainingSample>& samples) {
   const auto n = static_cast<Eigen::Index>(samples.size());
-  Batch b{Eigen::MatrixXf(kStateSize, n), Eigen::MatrixXf(kStateSize, n),
-          Eigen::MatrixXf::Zero(kActionCount, n), Eigen::VectorXf(n), std::vector<bool>(samples.size())};
+  Batch b{Eigen::MatrixXf(kStateSize, n), Eigen::MatrixXf(kStateSize, n), std::vector<int>(samples.size()),
+          Eigen::VectorXf(n), std::vector<bool>(samples.size())};
   for (Eigen::Index j = 0; j < n; ++j) {
     const TrainingSample& s = samples[static_cast<size_t>(j)];
     for (int i = 0; i < kStateSize; ++i) {
       b.states(i, j) = s.state[i];
       b.next_states(i, j) = s.next_state[i];
     }
-    b.action_mask(s.action, j) = 1.0f;
+    b.actions[static_cast<size_t>(j)] = s.action;
     b.costs[j] = s.cost;
     b.terminal[static_cast<size_t>(j)] = s.terminal;
   }
   return b;
 }
 
-void FitInputScaling(QModel& model, const Eigen::MatrixXf& states) {
-  const Eigen::VectorXf mean = states.rowwise().mean();
-  Eigen::VectorXf scale(states.rows());
-  for (Eigen::Index i = 0; i < states.rows(); ++i) {
-    const float var = (states.row(i).array() - mean[i]).square().mean();
-    scale[i] = var > 1e-8f ? 1.0f / std::sqrt(var) : 1.0f;
+float BootstrapBias(const Batch& batch, const Eigen::VectorXf& next_min) {
+  double next_sum = 0, cost_sum = 0;
+  int count = 0;
+  for (Eigen::Index j = 0; j < next_min.size(); ++j) {
+    if (batch.terminal[static_cast<size_t>(j)]) continue;
+    next_sum += next_min[j];
+    cost_sum += batch.costs[j];
+    ++count;
   }
-  model.SetInputScaling(mean, scale);
+  return count == 0 ? 0.0f : static_cast<float>((next_sum - cost_sum) / count);
 }
 
 }  // namespace
@@ -50,9 +52,9 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   if (!config_.warm_start || !model_is_trained) model.mlp().InitializeRandom(rng);
 
   const Batch batch = ToBatch(samples);
-  FitInputScaling(model, batch.states);
-  const Eigen::MatrixXf x = model.ScaleInputs(batch.states);
-  const Eigen::MatrixXf x_next = model.ScaleInputs(batch.next_states);
+  model.FitInputScaling(batch.states);
+  const Eigen::MatrixXf x = model.FitInputs(batch.states, batch.actions);
+  const Eigen::MatrixXf mask = model.FitMask(batch.actions);
   const Eigen::Index n = x.cols();
   const float gamma = static_cast<float>(config_.gamma);
   const float inv_n = 1.0f / static_cast<float>(n);
@@ -61,19 +63,29 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   Rprop rprop(mlp.parameters().size(), config_.rprop);
   Mlp::Workspace ws;
   Eigen::VectorXf gradient;
-  Eigen::MatrixXf targets(kActionCount, n);
-  Eigen::MatrixXf output_gradient(kActionCount, n);
+  Eigen::MatrixXf targets(mask.rows(), n);
+  Eigen::MatrixXf output_gradient(mask.rows(), n);
 
   // A normalised return is a weighted mean of costs, so no target can lie below the cheapest
   // cost seen or above the terminal value; clamping keeps the bootstrap from running away on
   // extrapolated Q values (without it Q diverged to -2000 in the toy-zone runs).
-  const float lowest = std::min(batch.costs.minCoeff(), static_cast<float>(config_.terminal_q));
-  const float highest = std::max(batch.costs.maxCoeff(), static_cast<float>(config_.terminal_q));
+  // Centred targets are the true ones shifted by a constant no larger than that range.
+  float lowest = std::min(batch.costs.minCoeff(), static_cast<float>(config_.terminal_q));
+  float highest = std::max(batch.costs.maxCoeff(), static_cast<float>(config_.terminal_q));
+  if (config_.center_targets) {
+    const float range = highest - lowest;
+    lowest -= range;
+    highest += range;
+  }
   for (int it = 0; it < config_.iterations; ++it) {
-    const Eigen::VectorXf next_min = mlp.Forward(x_next).colwise().minCoeff().transpose();
+    Eigen::VectorXf next_min = model.EvaluateAll(batch.next_states).colwise().minCoeff().transpose();
+    if (config_.center_targets) next_min.array() -= BootstrapBias(batch, next_min);
     for (Eigen::Index j = 0; j < n; ++j) {
+      const float terminal_target = config_.terminal_is_cost_held
+                                        ? std::max(batch.costs[j], static_cast<float>(config_.terminal_q))
+                                        : static_cast<float>(config_.terminal_q);
       const float t = batch.terminal[static_cast<size_t>(j)]
-                          ? static_cast<float>(config_.terminal_q)
+                          ? terminal_target
                           : (1.0f - gamma) * batch.costs[j] + gamma * next_min[j];
       targets.col(j).setConstant(std::clamp(t, lowest, highest));
     }
@@ -81,10 +93,11 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
     double mse = 0;
     for (int e = 0; e < config_.epochs; ++e) {
       const Eigen::MatrixXf& q = mlp.ForwardTrain(x, ws);
-      output_gradient = (q - targets).cwiseProduct(batch.action_mask);
+      output_gradient = (q - targets).cwiseProduct(mask);
       mse = output_gradient.squaredNorm() * inv_n;
       output_gradient *= inv_n;
       mlp.Backward(output_gradient, ws, gradient);
+      if (config_.weight_decay > 0) gradient += static_cast<float>(config_.weight_decay) * mlp.parameters();
       rprop.Step(mlp.parameters(), gradient);
       ++stats.epochs;
     }

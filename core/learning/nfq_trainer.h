@@ -1,8 +1,9 @@
 // Neural Fitted Q iteration (Riedmiller 2005) over a growing batch of transitions.
 //
 // Each iteration freezes the current network, computes targets
-//   target = (1 - gamma) * c + gamma * min_a Q(s', a)     (non-terminal)
-//   target = terminal_q                                    (terminal, no bootstrap)
+//   target = (1 - gamma) * c + gamma * (min_a Q(s', a) - bias)   (non-terminal)
+//   target = max(c, terminal_q)                                  (terminal, no bootstrap)
+// (bias and the terminal rule: see NfqConfig)
 // clamped to [lowest cost, max(highest cost, terminal_q)] (the range a normalised return can
 // take), and fits Q(s, a) to them by batch Rprop on the mean squared error of the taken action's
 // output. Costs c are standardised costs supplied by the caller (control/training_set.h builds
@@ -21,10 +22,22 @@ struct NfqConfig {
   double gamma = 0.98;
   int iterations = 8;       // Q iterations per retrain
   int epochs = 25;          // Rprop epochs per Q iteration
-  // Target of a terminal transition in normalised-return units: a cost 3 standard deviations
-  // above the mean, held forever, is worse than any return a non-terminal policy reaches.
-  double terminal_q = 3.0;
+  // Target of a terminal transition (no bootstrap), in normalised-return units. With
+  // terminal_is_cost_held it is the transition's own cost held forever, but at least terminal_q:
+  // the failsafe event weighs what its discomfort weighs under the trade-off, so energy-only
+  // control accepts failsafe events that comfort-only control avoids. Without it, terminal_q.
+  double terminal_q = 1.0;
+  bool terminal_is_cost_held = true;
   bool warm_start = true;  // start each retrain from the previous weights
+  // Pull of every weight towards zero (added to the gradient). Warm-started retrains otherwise
+  // grow the weights without bound (past 90 in a 90-day season) until the tanh units saturate
+  // and Q no longer depends on the indoor temperature.
+  double weight_decay = 1e-3;
+  // Subtract from min_a Q(s', a) its mean excess over the batch's mean cost before each
+  // iteration. The min over noisy outputs is biased low and gamma 0.98 multiplies that bias by
+  // about 50, which drove Q onto its lower clamp and flattened the action gaps. A constant shift
+  // leaves the greedy action unchanged.
+  bool center_targets = true;
   RpropConfig rprop;
 };
 

@@ -1,8 +1,30 @@
 #include "core/learning/q_model.h"
 
-namespace plugtherm::learning {
+#include <cmath>
 
-QModel::QModel(MlpShape shape) : mlp_(std::move(shape)) {
+namespace plugtherm::learning {
+namespace {
+
+// The action input's value: the set-point change in kelvin, so the actions keep their order.
+constexpr float kActionCode[kActionCount] = {0.0f, 1.0f, -1.0f};
+
+ActionEncoding EncodingOf(const MlpShape& shape) {
+  return shape.outputs == 1 ? ActionEncoding::kActionInput : ActionEncoding::kOutputPerAction;
+}
+
+}  // namespace
+
+MlpShape QNetworkShape(ActionEncoding encoding, std::vector<int> hidden) {
+  if (encoding == ActionEncoding::kActionInput) return MlpShape{kStateSize + 1, std::move(hidden), 1};
+  return MlpShape{kStateSize, std::move(hidden), kActionCount};
+}
+
+bool IsQNetworkShape(const MlpShape& shape) {
+  return (shape.inputs == kStateSize && shape.outputs == kActionCount) ||
+         (shape.inputs == kStateSize + 1 && shape.outputs == 1);
+}
+
+QModel::QModel(MlpShape shape) : mlp_(std::move(shape)), encoding_(EncodingOf(mlp_.shape())) {
   input_mean_ = Eigen::VectorXf::Zero(mlp_.shape().inputs);
   input_scale_ = Eigen::VectorXf::Ones(mlp_.shape().inputs);
 }
@@ -12,16 +34,64 @@ void QModel::SetInputScaling(Eigen::VectorXf mean, Eigen::VectorXf scale) {
   input_scale_ = std::move(scale);
 }
 
+void QModel::FitInputScaling(const Eigen::MatrixXf& states) {
+  const Eigen::VectorXf mean = states.rowwise().mean();
+  for (Eigen::Index i = 0; i < kStateSize; ++i) {
+    const float var = (states.row(i).array() - mean[i]).square().mean();
+    input_mean_[i] = mean[i];
+    input_scale_[i] = var > 1e-8f ? 1.0f / std::sqrt(var) : 1.0f;
+  }
+}
+
 QValues QModel::Evaluate(const StateVector& state) const {
-  float scaled[kStateSize];
-  for (int i = 0; i < kStateSize; ++i) scaled[i] = (state[i] - input_mean_[i]) * input_scale_[i];
+  float in[kStateSize + 1];
+  for (int i = 0; i < kStateSize; ++i) in[i] = (state[i] - input_mean_[i]) * input_scale_[i];
   QValues q{};
-  mlp_.ForwardOne(scaled, q.data());
+  if (encoding_ == ActionEncoding::kOutputPerAction) {
+    mlp_.ForwardOne(in, q.data());
+    return q;
+  }
+  for (int a = 0; a < kActionCount; ++a) {
+    in[kStateSize] = kActionCode[a];
+    mlp_.ForwardOne(in, &q[static_cast<size_t>(a)]);
+  }
   return q;
 }
 
-Eigen::MatrixXf QModel::ScaleInputs(const Eigen::MatrixXf& states) const {
-  return (states.colwise() - input_mean_).array().colwise() * input_scale_.array();
+Eigen::MatrixXf QModel::ScaleStates(const Eigen::MatrixXf& states) const {
+  return (states.colwise() - input_mean_.head(kStateSize)).array().colwise() * input_scale_.head(kStateSize).array();
+}
+
+Eigen::MatrixXf QModel::EvaluateAll(const Eigen::MatrixXf& states) const {
+  const Eigen::MatrixXf scaled = ScaleStates(states);
+  if (encoding_ == ActionEncoding::kOutputPerAction) return mlp_.Forward(scaled);
+  const Eigen::Index n = states.cols();
+  Eigen::MatrixXf in(kStateSize + 1, kActionCount * n);
+  for (int a = 0; a < kActionCount; ++a) {
+    in.block(0, a * n, kStateSize, n) = scaled;
+    in.block(kStateSize, a * n, 1, n).setConstant(kActionCode[a]);
+  }
+  const Eigen::MatrixXf out = mlp_.Forward(in);
+  Eigen::MatrixXf q(kActionCount, n);
+  for (int a = 0; a < kActionCount; ++a) q.row(a) = out.block(0, a * n, 1, n);
+  return q;
+}
+
+Eigen::MatrixXf QModel::FitInputs(const Eigen::MatrixXf& states, const std::vector<int>& actions) const {
+  const Eigen::MatrixXf scaled = ScaleStates(states);
+  if (encoding_ == ActionEncoding::kOutputPerAction) return scaled;
+  Eigen::MatrixXf in(kStateSize + 1, states.cols());
+  in.topRows(kStateSize) = scaled;
+  for (Eigen::Index j = 0; j < states.cols(); ++j) in(kStateSize, j) = kActionCode[actions[static_cast<size_t>(j)]];
+  return in;
+}
+
+Eigen::MatrixXf QModel::FitMask(const std::vector<int>& actions) const {
+  const auto n = static_cast<Eigen::Index>(actions.size());
+  if (encoding_ == ActionEncoding::kActionInput) return Eigen::MatrixXf::Ones(1, n);
+  Eigen::MatrixXf mask = Eigen::MatrixXf::Zero(kActionCount, n);
+  for (Eigen::Index j = 0; j < n; ++j) mask(actions[static_cast<size_t>(j)], j) = 1.0f;
+  return mask;
 }
 
 }  // namespace plugtherm::learning

@@ -86,7 +86,7 @@ Result<QModel> DecodeQModel(const std::vector<uint8_t>& bytes, std::optional<Mlp
   }
   MlpShape shape{widths.front(), std::vector<int>(widths.begin() + 1, widths.end() - 1), widths.back()};
   if (expected && !(shape == *expected)) return Status::Corruption("q model: shape differs from the expected network");
-  if (shape.inputs != kStateSize || shape.outputs != kActionCount)
+  if (!IsQNetworkShape(shape))
     return Status::Corruption("q model: inputs or outputs do not match the controller");
 
   QModel model(shape);

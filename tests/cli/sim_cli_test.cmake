@@ -27,6 +27,27 @@ if(NOT n EQUAL 289)  # header + 2 days x 144 steps
   message(FATAL_ERROR "csv has ${n} lines")
 endif()
 
+# --controller-config: a smaller network is a different controller; a typo is refused by name.
+file(WRITE ${OUT}/small.toml "hidden_units = [4]\naction_encoding = \"action_input\"\n")
+execute_process(COMMAND ${SIM} run --building ${B} --weather ${W} --season summer --controller nfq --tradeoff 1
+                --seed 7 --days 2 --controller-config ${OUT}/small.toml --json ${OUT}/small.json RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "run with --controller-config exited ${rc}: ${err}")
+endif()
+file(READ ${OUT}/small.json small)
+string(JSON small_energy GET "${small}" energy_kwh)
+string(JSON default_energy GET "${run}" energy_kwh)
+if(small_energy STREQUAL default_energy)
+  message(FATAL_ERROR "--controller-config had no effect (${small_energy} kWh both)")
+endif()
+file(WRITE ${OUT}/typo.toml "weight_decy = 0.1\n")
+execute_process(COMMAND ${SIM} run --building ${B} --weather ${W} --controller nfq --controller-config ${OUT}/typo.toml
+                --json ${OUT}/x.json RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "typo.toml: unknown key 'weight_decy'")
+  message(FATAL_ERROR "bad controller key not refused by name: ${err}")
+endif()
+
 execute_process(COMMAND ${SIM} run --building ${B} --weather ${W} --controller thermostat9000 --json ${OUT}/x.json
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(rc EQUAL 0 OR NOT err MATCHES "unknown controller 'thermostat9000'")

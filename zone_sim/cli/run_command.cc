@@ -41,6 +41,7 @@ int RunRunCommand(const RunArgs& a) {
   o.zones = a.zones;
   o.seed = a.seed;
   o.controller = *controller;
+  o.config = inputs->controller;
   o.config.tradeoff = a.tradeoff;
   o.config.seed = a.seed;
   o.record_trajectory = !a.csv.empty();
@@ -48,6 +49,7 @@ int RunRunCommand(const RunArgs& a) {
   o.cosim.state_dir = a.state_dir;
   o.cosim.domain_id = a.domain;
   o.cosim.bin_dir = ExecutableDir();
+  o.cosim.controller_config_file = a.scenario.controller_config;
   auto r = experiment::RunSeason(o);
   if (!r.ok()) return Fail(r.status());
   const nlohmann::json j = experiment::RunToJson(o, *r);

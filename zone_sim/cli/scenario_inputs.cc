@@ -1,5 +1,6 @@
 #include "zone_sim/cli/scenario_inputs.h"
 
+#include "core/control/controller_config_keys.h"
 #include "zone_sim/weather/epw.h"
 
 namespace plugtherm::sim_cli {
@@ -7,6 +8,8 @@ namespace plugtherm::sim_cli {
 void AddScenarioOptions(CLI::App& cmd, ScenarioArgs& args) {
   cmd.add_option("--building", args.building, "building TOML (zone_sim/data/buildings/)")->required();
   cmd.add_option("--weather", args.weather, "EPW weather file (zone_sim/data/weather/)")->required();
+  cmd.add_option("--controller-config", args.controller_config,
+                 "TOML of controller keys (as in deploy/config/edge.example.toml); --tradeoff and --seed win");
 }
 
 Result<ScenarioInputs> LoadScenario(const ScenarioArgs& args) {
@@ -14,7 +17,11 @@ Result<ScenarioInputs> LoadScenario(const ScenarioArgs& args) {
   if (!spec.ok()) return spec.status();
   auto epw = weather::ReadEpw(args.weather);
   if (!epw.ok()) return epw.status();
-  return ScenarioInputs{std::move(spec).value(), weather::WeatherSeries(std::move(epw).value())};
+  control::ControllerConfig controller;
+  if (!args.controller_config.empty()) {
+    if (Status s = control::LoadControllerConfig(args.controller_config, controller); !s.ok()) return s;
+  }
+  return ScenarioInputs{std::move(spec).value(), weather::WeatherSeries(std::move(epw).value()), std::move(controller)};
 }
 
 }  // namespace plugtherm::sim_cli

@@ -26,6 +26,7 @@ int RunTable1Command(const Table1Args& a) {
   o.weather = &inputs->weather;
   o.out_dir = a.out;
   o.seed = a.seed;
+  o.controller = inputs->controller;
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };

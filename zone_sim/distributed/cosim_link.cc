@@ -39,22 +39,20 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
   link->status_ = *status;
 
   const std::string domain = std::to_string(o.domain_id);
-  link->trainer_ = std::make_unique<ChildProcess>(
-      "plugtherm-trainer",
-      std::vector<std::string>{o.bin_dir + "/plugtherm-trainer", "--domain", domain, "--state-dir", o.state_dir + "/trainer",
-                               "--exit-with-parent"},
-      o.state_dir + "/trainer.log");
+  std::vector<std::string> trainer_args{o.bin_dir + "/plugtherm-trainer", "--domain", domain, "--state-dir",
+                                        o.state_dir + "/trainer", "--exit-with-parent"};
+  if (!o.controller_config_file.empty()) trainer_args.insert(trainer_args.end(), {"--controller-config", o.controller_config_file});
+  link->trainer_ = std::make_unique<ChildProcess>("plugtherm-trainer", trainer_args, o.state_dir + "/trainer.log");
   if (Status s = link->trainer_->Start(); !s.ok()) return s;
   for (const AgentLaunch& a : agents) {
-    auto child = std::make_unique<ChildProcess>(
-        "plugtherm-edge " + a.zone_id,
-        std::vector<std::string>{o.bin_dir + "/plugtherm-edge", "--zone", a.zone_id, "--domain", domain, "--state-dir",
-                                 o.state_dir + "/" + a.zone_id, "--trainer", "remote", "--remote-timeout",
-                                 fmt::format("{}", o.remote_timeout_s), "--tradeoff", fmt::format("{}", a.config.tradeoff),
-                                 "--seed", std::to_string(a.config.seed), "--occupied-from",
-                                 std::to_string(a.config.occupied_from_hour), "--occupied-until",
-                                 std::to_string(a.config.occupied_until_hour), "--lockstep", "--exit-with-parent"},
-        o.state_dir + "/" + a.zone_id + ".log");
+    std::vector<std::string> agent_args{o.bin_dir + "/plugtherm-edge", "--zone", a.zone_id, "--domain", domain, "--state-dir",
+                                        o.state_dir + "/" + a.zone_id, "--trainer", "remote", "--remote-timeout",
+                                        fmt::format("{}", o.remote_timeout_s), "--tradeoff", fmt::format("{}", a.config.tradeoff),
+                                        "--seed", std::to_string(a.config.seed), "--occupied-from",
+                                        std::to_string(a.config.occupied_from_hour), "--occupied-until",
+                                        std::to_string(a.config.occupied_until_hour), "--lockstep", "--exit-with-parent"};
+    if (!o.controller_config_file.empty()) agent_args.insert(agent_args.end(), {"--config", o.controller_config_file});
+    auto child = std::make_unique<ChildProcess>("plugtherm-edge " + a.zone_id, agent_args, o.state_dir + "/" + a.zone_id + ".log");
     if (Status s = child->Start(); !s.ok()) return s;
     link->agents_[a.zone_id] = std::move(child);
   }

@@ -23,6 +23,8 @@ struct CosimOptions {
   std::string bin_dir;          // where plugtherm-edge and plugtherm-trainer are
   double setpoint_timeout_s = 60;
   double remote_timeout_s = 3;  // the agents' wait for the trainer before training locally
+  // Controller keys for every agent (--config) and the trainer (--controller-config); empty: defaults.
+  std::string controller_config_file;
 };
 
 struct AgentLaunch {

@@ -64,6 +64,7 @@ void RunJobs(const Table1Options& o, std::vector<Job>& jobs) {
       ro.days = o.days;
       ro.seed = o.seed;
       ro.controller = j.controller;
+      ro.config = o.controller;
       ro.config.tradeoff = j.tradeoff;
       ro.config.seed = o.seed;
       ro.record_trajectory = true;

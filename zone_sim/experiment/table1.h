@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "core/control/controller_config.h"
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/weather/weather_series.h"
 
@@ -18,6 +19,7 @@ struct Table1Options {
   const weather::WeatherSeries* weather = nullptr;
   std::string out_dir;
   uint64_t seed = 1;
+  control::ControllerConfig controller;  // the learning controller's settings; tradeoff and seed are set per run
   int days = 0;     // 0: whole seasons
   int threads = 2;
   std::function<void(const std::string&)> progress;

@@ -1,0 +1,19 @@
+// The controller's settings as TOML keys, shared by plugtherm-edge's configuration file and
+// plugtherm-sim's --controller-config (deploy/config/edge.example.toml lists every key).
+#pragma once
+
+#include <string>
+
+#include "core/control/controller_config.h"
+#include "core/util/toml_keys.h"
+
+namespace plugtherm::control {
+
+// Reads every controller key present in `keys` into `config`; keys absent keep their values.
+// Errors (a wrong type, an unknown action encoding) are kept in `keys` for Finish() to return.
+void ReadControllerKeys(TomlKeys& keys, ControllerConfig& config);
+
+// A file of controller keys only: parse, read, refuse unknown keys.
+Status LoadControllerConfig(const std::string& path, ControllerConfig& config);
+
+}  // namespace plugtherm::control
