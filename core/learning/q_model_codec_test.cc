@@ -34,6 +34,19 @@ TEST(QModelCodec, RoundTripIsExact) {
   EXPECT_EQ(decoded->Evaluate(s), m.Evaluate(s));
 }
 
+TEST(QModelCodec, ActionInputModelRoundTripsAndIsRefusedWhereOutputsPerActionAreExpected) {
+  QModel m(QNetworkShape(ActionEncoding::kActionInput, {6, 6}));
+  Random rng(10);
+  m.mlp().InitializeRandom(rng);
+  const auto bytes = EncodeQModel(m);
+  auto decoded = DecodeQModel(bytes);
+  ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
+  EXPECT_EQ(decoded->encoding(), ActionEncoding::kActionInput);
+  const StateVector s{5, 300, 40, 20};
+  EXPECT_EQ(decoded->Evaluate(s), m.Evaluate(s));
+  EXPECT_FALSE(DecodeQModel(bytes, MlpShape{}).ok());
+}
+
 TEST(QModelCodec, FlippedByteFailsChecksum) {
   auto bytes = EncodeQModel(TrainedLookingModel());
   bytes[bytes.size() / 2] ^= 0x40;
