@@ -11,6 +11,7 @@ add_library(plugtherm_core STATIC
   learning/nfq_trainer.cc
   control/decision_cycle.cc
   control/retrainer.cc
+  control/controller_config.cc
   control/controller_config_keys.cc
   storage/transitions_book.cc
   storage/model_registry.cc

@@ -8,6 +8,7 @@
 #include "core/control/rules.h"
 #include "core/learning/exploration.h"
 #include "core/learning/nfq_trainer.h"
+#include "core/util/status.h"
 
 namespace plugtherm::control {
 
@@ -31,5 +32,10 @@ struct ControllerConfig {
   int min_transitions_to_train = 12;  // two hours of data before the first fit
   uint64_t seed = 1;
 };
+
+// Values no controller can run with (tradeoff outside 0..1, gamma outside [0, 1), no epochs,
+// negative weight decay, a network that is neither action encoding): an error naming the value.
+Status ValidateNfqConfig(const learning::NfqConfig& nfq);
+Status ValidateControllerConfig(const ControllerConfig& config);
 
 }  // namespace plugtherm::control

@@ -53,7 +53,9 @@ Status LoadControllerConfig(const std::string& path, ControllerConfig& config) {
   if (!table.ok()) return table.status();
   TomlKeys keys(*table, path);
   ReadControllerKeys(keys, config);
-  return keys.Finish();
+  if (Status s = keys.Finish(); !s.ok()) return s;
+  if (Status s = ValidateControllerConfig(config); !s.ok()) return Status::InvalidArgument(path + ": " + s.message());
+  return Status::Ok();
 }
 
 }  // namespace plugtherm::control

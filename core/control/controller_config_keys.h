@@ -13,7 +13,7 @@ namespace plugtherm::control {
 // Errors (a wrong type, an unknown action encoding) are kept in `keys` for Finish() to return.
 void ReadControllerKeys(TomlKeys& keys, ControllerConfig& config);
 
-// A file of controller keys only: parse, read, refuse unknown keys.
+// A file of controller keys only: parse, read, refuse unknown keys and invalid values.
 Status LoadControllerConfig(const std::string& path, ControllerConfig& config);
 
 }  // namespace plugtherm::control

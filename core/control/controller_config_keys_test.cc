@@ -32,6 +32,17 @@ TEST(ControllerConfigKeys, AgentKeysAreUnknownHere) {
   EXPECT_NE(s.message().find("unknown key 'zone_id'"), std::string::npos) << s.message();
 }
 
+TEST(ControllerConfigKeys, ValuesNoControllerCanRunWithAreNamed) {
+  ControllerConfig c;
+  auto s = LoadControllerConfig(Write("weight_decay = -1.0\n"), c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("weight_decay -1 outside"), std::string::npos) << s.message();
+  c = {};
+  s = LoadControllerConfig(Write("gamma = 1.0\n"), c);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("gamma"), std::string::npos) << s.message();
+}
+
 TEST(ControllerConfigKeys, SyntaxErrorNamesTheLine) {
   ControllerConfig c;
   auto s = LoadControllerConfig(Write("gamma = 0.9\nweight_decay = = 1\n"), c);

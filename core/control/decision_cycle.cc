@@ -48,15 +48,8 @@ Result<std::unique_ptr<DecisionCycle>> DecisionCycle::Create(ControllerConfig co
                                                              storage::TransitionsBook* book, const Clock* clock,
                                                              Options options) {
   if (clock == nullptr) return Status::InvalidArgument("decision cycle: no clock");
-  if (!(config.tradeoff >= 0 && config.tradeoff <= 1))
-    return Status::InvalidArgument(fmt::format("decision cycle: tradeoff {} outside 0..1", config.tradeoff));
-  if (!(config.bounds.min_c <= config.bounds.max_c))
-    return Status::InvalidArgument("decision cycle: set-point bounds min exceeds max");
-  if (!learning::IsQNetworkShape(config.network))
-    return Status::InvalidArgument(
-        "decision cycle: network must have 4 inputs and 3 outputs, or 5 inputs (state and action) and 1 output");
-  if (!(config.nfq.gamma >= 0 && config.nfq.gamma < 1))
-    return Status::InvalidArgument("decision cycle: gamma must be in [0, 1)");
+  if (Status s = ValidateControllerConfig(config); !s.ok())
+    return Status::InvalidArgument("decision cycle: " + s.message());
   std::unique_ptr<DecisionCycle> cycle(
       new DecisionCycle(std::move(config), std::move(zone_id), book, clock, std::move(options)));
   if (book != nullptr) {

@@ -157,6 +157,19 @@ TEST(DecisionCycle, RejectsBadConfiguration) {
   auto r = DecisionCycle::Create(cfg, "z", nullptr, &clock);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("tradeoff"), std::string::npos);
+  cfg = {};
+  cfg.nfq.weight_decay = -0.1;
+  r = DecisionCycle::Create(cfg, "z", nullptr, &clock);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("weight_decay"), std::string::npos);
+  cfg = {};
+  cfg.nfq.epochs = 0;
+  r = DecisionCycle::Create(cfg, "z", nullptr, &clock);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.status().message().find("nfq_epochs"), std::string::npos);
+  cfg = {};
+  cfg.network = learning::MlpShape{4, {10}, 2};
+  EXPECT_FALSE(DecisionCycle::Create(cfg, "z", nullptr, &clock).ok());
 }
 
 }  // namespace
