@@ -1,9 +1,12 @@
 // Reads typed keys from one TOML table and remembers which keys were asked for, so a key that
-// nobody reads (a typo) is reported by Finish(). The first bad value stops reading; its error
-// names the file and the key.
+// nobody reads (a typo) is reported by Finish(): a typo must not silently fall back to a
+// default. The first bad value stops reading; its error names the file and the key (as
+// 'key', or where.key when the table has a name such as "hvac" or "window[0]").
 #pragma once
 
 #include <fmt/format.h>
+#include <limits>
+#include <optional>
 #include <set>
 #include <string>
 #include <toml++/toml.h>
@@ -16,63 +19,105 @@ namespace plugtherm {
 
 class TomlKeys {
  public:
-  TomlKeys(const toml::table& table, std::string file) : table_(table), file_(std::move(file)) {}
+  TomlKeys(const toml::table& table, std::string file, std::string where = "")
+      : table_(table), file_(std::move(file)), where_(std::move(where)) {}
 
-  // Sets `out` from `key` if the key is present and the file is good so far; a key of the
-  // wrong type is an error. T: std::string, bool, std::vector<int> (widths 1..256) or a number.
+  // Each reader sets `out` from `key` if the key is present and the table is good so far; a
+  // missing key keeps `out` unless it is required, a wrong type or range is an error.
+  void Number(const char* key, double& out, double lo = -std::numeric_limits<double>::infinity(),
+              double hi = std::numeric_limits<double>::infinity(), bool required = false) {
+    const toml::node* n = Find(key, required);
+    if (n == nullptr) return;
+    std::optional<double> v = n->value<double>();
+    if (!v) return Fail(fmt::format("key {} must be a number", Name(key)));
+    if (!(*v >= lo && *v <= hi)) return Fail(fmt::format("key {} = {} is outside {}..{}", Name(key), *v, lo, hi));
+    out = *v;
+  }
+  template <typename Int>
+  void Integer(const char* key, Int& out, double lo = std::numeric_limits<Int>::lowest(),
+               double hi = static_cast<double>(std::numeric_limits<Int>::max())) {
+    double v = static_cast<double>(out);
+    Number(key, v, lo, hi);
+    out = static_cast<Int>(v);
+  }
+  void String(const char* key, std::string& out, bool required = false) {
+    const toml::node* n = Find(key, required);
+    if (n == nullptr) return;
+    auto v = n->value<std::string>();
+    if (!v) return Fail(fmt::format("key {} must be a string", Name(key)));
+    out = *v;
+  }
+  void Bool(const char* key, bool& out) {
+    const toml::node* n = Find(key, false);
+    if (n == nullptr) return;
+    auto v = n->value<bool>();
+    if (!v) return Fail(fmt::format("key {} must be true or false", Name(key)));
+    out = *v;
+  }
+  void Numbers(const char* key, std::vector<double>& out) {
+    ReadArray(key, out, "an array of numbers", [](const toml::node& e) { return e.value<double>(); });
+  }
+  // Layer widths 1..256.
+  void Widths(const char* key, std::vector<int>& out) {
+    ReadArray(key, out, "an array of layer widths 1..256", [](const toml::node& e) -> std::optional<int> {
+      auto x = e.value<int64_t>();
+      if (!x || *x < 1 || *x > 256) return std::nullopt;
+      return static_cast<int>(*x);
+    });
+  }
+  // Any of the above, chosen by the type of `out`.
   template <typename T>
   void Get(const char* key, T& out) {
-    seen_.insert(key);
-    const toml::node* n = table_.get(key);
-    if (n == nullptr || !status_.ok()) return;
-    if constexpr (std::is_same_v<T, std::string>) {
-      auto v = n->value<std::string>();
-      if (!v) return Fail(key, "a string");
-      out = *v;
-    } else if constexpr (std::is_same_v<T, bool>) {
-      auto v = n->value<bool>();
-      if (!v) return Fail(key, "true or false");
-      out = *v;
-    } else if constexpr (std::is_same_v<T, std::vector<int>>) {
-      GetWidths(key, *n, out);
-    } else {
-      auto v = n->value<double>();
-      if (!v) return Fail(key, "a number");
-      out = static_cast<T>(*v);
-    }
+    if constexpr (std::is_same_v<T, std::string>) String(key, out);
+    else if constexpr (std::is_same_v<T, bool>) Bool(key, out);
+    else if constexpr (std::is_same_v<T, std::vector<int>>) Widths(key, out);
+    else if constexpr (std::is_integral_v<T>) Integer(key, out);
+    else Number(key, out);
   }
+  // A key read elsewhere (a sub-table).
+  void Table(const char* key) { seen_.insert(key); }
   // An error of a value that has the right type but is not allowed.
-  void Refuse(const char* key, const std::string& why) { Fail(key, why.c_str()); }
-  const std::string& file() const { return file_; }
+  void Refuse(const char* key, const std::string& why) { Fail(fmt::format("key {} must be {}", Name(key), why)); }
 
-  // The first error, else an error naming a key that no Get asked for, else Ok.
+  // The first error, else an error naming a key that no reader asked for, else Ok.
   Status Finish() const {
     if (!status_.ok()) return status_;
     for (const auto& [k, v] : table_)
       if (!seen_.count(std::string(k.str())))
-        return Status::InvalidArgument(fmt::format("{}: unknown key '{}'", file_, k.str()));
+        return Status::InvalidArgument(fmt::format("{}: unknown key {}", file_, Name(std::string(k.str()))));
     return Status::Ok();
   }
 
  private:
-  void GetWidths(const char* key, const toml::node& n, std::vector<int>& out) {
-    const toml::array* a = n.as_array();
-    std::vector<int> widths;
+  std::string Name(const std::string& key) const { return where_.empty() ? "'" + key + "'" : where_ + "." + key; }
+  const toml::node* Find(const char* key, bool required) {
+    seen_.insert(key);
+    if (!status_.ok()) return nullptr;
+    const toml::node* n = table_.get(key);
+    if (n == nullptr && required) Fail(fmt::format("{} is required", Name(key)));
+    return n;
+  }
+  template <typename T, typename Convert>
+  void ReadArray(const char* key, std::vector<T>& out, const char* what, Convert convert) {
+    const toml::node* n = Find(key, false);
+    if (n == nullptr) return;
+    const toml::array* a = n->as_array();
+    std::vector<T> values;
     if (a != nullptr)
       for (const toml::node& e : *a) {
-        auto x = e.value<int64_t>();
-        if (!x || *x < 1 || *x > 256) return Fail(key, "an array of layer widths 1..256");
-        widths.push_back(static_cast<int>(*x));
+        std::optional<T> v = convert(e);
+        if (!v) return Fail(fmt::format("key {} must be {}", Name(key), what));
+        values.push_back(*v);
       }
-    if (a == nullptr || widths.empty()) return Fail(key, "an array of layer widths 1..256");
-    out = std::move(widths);
+    if (a == nullptr || values.empty()) return Fail(fmt::format("key {} must be {}", Name(key), what));
+    out = std::move(values);
   }
-  void Fail(const char* key, const char* what) {
-    if (status_.ok()) status_ = Status::InvalidArgument(fmt::format("{}: key '{}' must be {}", file_, key, what));
+  void Fail(const std::string& why) {
+    if (status_.ok()) status_ = Status::InvalidArgument(fmt::format("{}: {}", file_, why));
   }
 
   const toml::table& table_;
-  std::string file_;
+  std::string file_, where_;
   std::set<std::string> seen_;
   Status status_;
 };

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <fmt/format.h>
-#include <set>
-#include <toml++/toml.h>
+
+#include "core/util/toml_keys.h"
 
 namespace plugtherm::building {
 namespace {
@@ -13,83 +13,7 @@ constexpr double kKelvin = 273.15;
 // Lift below 5 K is taken as 5 K: real machines do not approach the Carnot limit there.
 double Lift(double hot_c, double cold_c) { return std::max(hot_c - cold_c, 5.0); }
 
-// Reads one TOML table into a spec, refusing unknown keys: a typo must not silently fall back
-// to a default.
-class TableReader {
- public:
-  TableReader(const toml::table& t, std::string where, std::string file)
-      : table_(t), where_(std::move(where)), file_(std::move(file)) {}
-
-  void Number(const char* key, double& out, double lo, double hi, bool required = false) {
-    seen_.insert(key);
-    const toml::node* n = table_.get(key);
-    if (n == nullptr) {
-      if (required) Fail(fmt::format("{}.{} is required", where_, key));
-      return;
-    }
-    std::optional<double> v = n->value<double>();
-    if (!v) return Fail(fmt::format("{}.{} must be a number", where_, key));
-    if (!(*v >= lo && *v <= hi)) return Fail(fmt::format("{}.{} = {} is outside {}..{}", where_, key, *v, lo, hi));
-    out = *v;
-  }
-  void Integer(const char* key, int& out, int lo, int hi) {
-    double v = out;
-    Number(key, v, lo, hi);
-    out = static_cast<int>(v);
-  }
-  void String(const char* key, std::string& out, bool required = false) {
-    seen_.insert(key);
-    const toml::node* n = table_.get(key);
-    if (n == nullptr) {
-      if (required) Fail(fmt::format("{}.{} is required", where_, key));
-      return;
-    }
-    auto v = n->value<std::string>();
-    if (!v) return Fail(fmt::format("{}.{} must be a string", where_, key));
-    out = *v;
-  }
-  void Bool(const char* key, bool& out) {
-    seen_.insert(key);
-    if (const toml::node* n = table_.get(key)) {
-      auto v = n->value<bool>();
-      if (!v) return Fail(fmt::format("{}.{} must be true or false", where_, key));
-      out = *v;
-    }
-  }
-  void Numbers(const char* key, std::vector<double>& out) {
-    seen_.insert(key);
-    const toml::node* n = table_.get(key);
-    if (n == nullptr) return;
-    const toml::array* a = n->as_array();
-    if (a == nullptr) return Fail(fmt::format("{}.{} must be an array of numbers", where_, key));
-    out.clear();
-    for (const auto& e : *a) {
-      auto v = e.value<double>();
-      if (!v) return Fail(fmt::format("{}.{} must be an array of numbers", where_, key));
-      out.push_back(*v);
-    }
-  }
-  void Table(const char* key) { seen_.insert(key); }
-  Status Finish() {
-    if (!status_.ok()) return status_;
-    for (const auto& [k, v] : table_) {
-      if (!seen_.count(std::string(k.str())))
-        return Status::InvalidArgument(fmt::format("{}: unknown key {}.{}", file_, where_, k.str()));
-    }
-    return Status::Ok();
-  }
-
- private:
-  void Fail(const std::string& why) {
-    if (status_.ok()) status_ = Status::InvalidArgument(fmt::format("{}: {}", file_, why));
-  }
-  const toml::table& table_;
-  std::string where_, file_;
-  std::set<std::string> seen_;
-  Status status_;
-};
-
-Status ReadOrientation(TableReader& r, solar::Surface& s) {
+Status ReadOrientation(TomlKeys& r, solar::Surface& s) {
   r.Number("tilt_deg", s.tilt_deg, 0, 180);
   r.Number("azimuth_deg", s.azimuth_deg, 0, 360);
   return Status::Ok();
@@ -110,7 +34,7 @@ Status ForEachTable(const toml::table& root, const char* key, const std::string&
   for (size_t i = 0; i < arr->size(); ++i) {
     const toml::table* t = (*arr)[i].as_table();
     if (!t) return Status::InvalidArgument(fmt::format("{}: [[{}]] entries must be tables", file, key));
-    TableReader r(*t, fmt::format("{}[{}]", key, i), file);
+    TomlKeys r(*t, file, fmt::format("{}[{}]", key, i));
     if (Status st = read(r, i); !st.ok()) return st;
   }
   return Status::Ok();
@@ -118,7 +42,7 @@ Status ForEachTable(const toml::table& root, const char* key, const std::string&
 
 // The keys an opaque element and a window share.
 template <typename Element>
-void ReadElement(TableReader& r, Element& e) {
+void ReadElement(TomlKeys& r, Element& e) {
   r.String("name", e.name, true);
   r.Number("area_m2", e.area_m2, 0, 1e5, true);
   r.Number("u_w_m2k", e.u_w_m2k, 0, 10, true);
@@ -128,7 +52,7 @@ void ReadElement(TableReader& r, Element& e) {
 }
 
 Status ReadSurfaces(const toml::table& root, const std::string& file, BuildingSpec& spec) {
-  Status opaque = ForEachTable(root, "opaque", file, [&](TableReader& r, size_t) {
+  Status opaque = ForEachTable(root, "opaque", file, [&](TomlKeys& r, size_t) {
     OpaqueSurface s;
     ReadElement(r, s);
     r.Bool("sunlit", s.sunlit);
@@ -138,7 +62,7 @@ Status ReadSurfaces(const toml::table& root, const std::string& file, BuildingSp
     return Status::Ok();
   });
   if (!opaque.ok()) return opaque;
-  return ForEachTable(root, "window", file, [&](TableReader& r, size_t i) {
+  return ForEachTable(root, "window", file, [&](TomlKeys& r, size_t i) {
     Window w;
     ReadElement(r, w);
     r.Numbers("shgc_angle_deg", w.shgc_angle_deg);
@@ -155,7 +79,7 @@ Status ReadSurfaces(const toml::table& root, const std::string& file, BuildingSp
 }
 
 Status ReadSpec(const toml::table& root, const std::string& file, BuildingSpec& spec) {
-  TableReader top(root, "building", file);
+  TomlKeys top(root, file, "building");
   top.String("name", spec.name, true);
   top.Number("floor_area_m2", spec.floor_area_m2, 1, 1e5, true);
   top.Number("volume_m3", spec.volume_m3, 1, 1e6, true);
@@ -186,7 +110,7 @@ Status ReadSpec(const toml::table& root, const std::string& file, BuildingSpec& 
     return Status::InvalidArgument(file + ": mass_area_m2 must be below internal_area_m2");
 
   if (const toml::table* t = SubTable(root, "hvac")) {
-    TableReader r(*t, "hvac", file);
+    TomlKeys r(*t, file, "hvac");
     HeatPump& h = spec.hvac;
     r.Bool("seasonal", h.seasonal);
     r.Number("heating_capacity_w", h.heating_capacity_w, 0, 1e7);
@@ -201,7 +125,7 @@ Status ReadSpec(const toml::table& root, const std::string& file, BuildingSpec& 
   }
   if (const toml::table* t = SubTable(root, "occupancy")) {
     spec.occupied_schedule = true;
-    TableReader r(*t, "occupancy", file);
+    TomlKeys r(*t, file, "occupancy");
     Occupancy& o = spec.occupancy;
     r.Integer("from_hour", o.from_hour, 0, 23);
     r.Integer("until_hour", o.until_hour, 1, 24);
@@ -270,15 +194,11 @@ thermal::Iso13790Params BuildingSpec::ToIso13790() const {
 }
 
 Result<BuildingSpec> LoadBuildingSpec(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    return Status::InvalidArgument(fmt::format("{} line {}: {}", path, e.source().begin.line, e.description()));
-  }
+  auto root = ParseTomlFile(path);
+  if (!root.ok()) return root.status();
   BuildingSpec spec;
   spec.source_file = path;
-  if (Status s = ReadSpec(root, path, spec); !s.ok()) return s;
+  if (Status s = ReadSpec(*root, path, spec); !s.ok()) return s;
   if (spec.opaque.empty()) return Status::InvalidArgument(path + ": at least one [[opaque]] surface is required");
   return spec;
 }
