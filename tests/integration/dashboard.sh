@@ -25,8 +25,12 @@ line=$("$DASH" --domain "$DOMAIN" echo setpoint --zone zone1 --once --csv --time
 
 # watch: every zone on one screen, quits on q.
 tmux new-session -d -s "$session" -x 160 -y 40 "$DASH --domain $DOMAIN watch"
-sleep 3
-tmux capture-pane -t "$session" -p > "$OUT/watch.txt"
+# Discovery of every agent can take seconds when the machine is busy: wait up to 20 s.
+for _ in $(seq 20); do
+  sleep 1
+  tmux capture-pane -t "$session" -p > "$OUT/watch.txt"
+  grep -q "^zone0 " "$OUT/watch.txt" && grep -q "^zone1 " "$OUT/watch.txt" && grep -q "^zone2 " "$OUT/watch.txt" && break
+done
 cat "$OUT/watch.txt" | head -8
 for zone in zone0 zone1 zone2; do grep -q "^$zone " "$OUT/watch.txt" || fail "watch does not show $zone"; done
 grep -q "3 zones" "$OUT/watch.txt" || fail "watch header does not count 3 zones"
