@@ -86,8 +86,8 @@ bool DecisionCycle::Occupied(LocalSeconds t) const {
   return config_.IsOccupiedHour(ToCivil(t).hour);
 }
 
-bool DecisionCycle::ClosePending(const learning::StateVector& next, double next_pmv, const Observation& obs,
-                                 Decision& d) {
+bool DecisionCycle::ClosePending(const learning::StateVector& next, const learning::QValues& q_next, double next_pmv,
+                                 const Observation& obs, Decision& d) {
   const Pending p = *pending_;
   pending_.reset();
   if (clock_->Now() - p.time > static_cast<int64_t>(config_.max_transition_gap_periods) * config_.period_s) return false;
@@ -112,7 +112,6 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, double next_
   d.transition_recorded = true;
 
   const double gamma = config_.nfq.gamma;
-  const learning::QValues q_next = model_.Evaluate(next);
   const double target = t.terminal ? config_.nfq.terminal_q
                                    : (1 - gamma) * cost_.Cost(t.energy_kwh, std::fabs(t.next_pmv)) +
                                          gamma * *std::min_element(q_next.begin(), q_next.end());
@@ -149,14 +148,13 @@ bool DecisionCycle::Retrain() {
   return true;
 }
 
-Action DecisionCycle::ChooseGreedyOrExplore(const learning::StateVector& s, SetpointSource& source) {
+Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, SetpointSource& source) {
   if (rng_.Uniform() < epsilon_.epsilon()) {
     source = SetpointSource::kExploration;
     ++stats_.explorations;
     return static_cast<Action>(rng_.Below(learning::kActionCount));
   }
   source = SetpointSource::kPolicy;
-  const learning::QValues q = model_.Evaluate(s);
   return static_cast<Action>(std::min_element(q.begin(), q.end()) - q.begin());
 }
 
@@ -183,7 +181,10 @@ Decision DecisionCycle::Step(const Observation& obs) {
   const learning::StateVector state = ToState(obs);
 
   bool terminal = false;
-  if (pending_) terminal = ClosePending(state, d.pmv, obs, d);
+  // One evaluation serves the pending transition's TD error and this step's decision, unless a
+  // retrain replaces the model in between.
+  learning::QValues q = model_.Evaluate(state);
+  if (pending_) terminal = ClosePending(state, q, d.pmv, obs, d);
   d.terminal = terminal;
   d.epsilon = epsilon_.epsilon();
 
@@ -191,6 +192,7 @@ Decision DecisionCycle::Step(const Observation& obs) {
   const bool new_day = occupied && today != last_trained_day_;
   if (terminal || new_day) {
     d.retrained = Retrain();
+    if (d.retrained) q = model_.Evaluate(state);
     if (occupied) last_trained_day_ = today;
   }
   if (!occupied) return d;
@@ -201,7 +203,7 @@ Decision DecisionCycle::Step(const Observation& obs) {
     action = FailsafeAction(d.pmv);
     ++stats_.failsafe_actions;
   } else {
-    action = ChooseGreedyOrExplore(state, source);
+    action = ChooseGreedyOrExplore(q, source);
   }
   setpoint_c_ = ApplyAction(setpoint_c_, action, config_.bounds);
   pending_ = Pending{now, state, action, d.pmv, setpoint_c_};

@@ -116,10 +116,12 @@ class DecisionCycle {
   Status Validate(const Observation& obs) const;
   bool Occupied(LocalSeconds t) const;
   // Closes the pending transition with obs as its next state; returns whether it was terminal.
-  bool ClosePending(const learning::StateVector& next, double next_pmv, const Observation& obs, Decision& d);
+  // q_next: the current model's Q at `next`, which the caller also decides with.
+  bool ClosePending(const learning::StateVector& next, const learning::QValues& q_next, double next_pmv,
+                    const Observation& obs, Decision& d);
   // Refits the model to the whole book; false when there is too little data yet.
   bool Retrain();
-  Action ChooseGreedyOrExplore(const learning::StateVector& s, SetpointSource& source);
+  Action ChooseGreedyOrExplore(const learning::QValues& q, SetpointSource& source);
 
   ControllerConfig config_;
   std::string zone_id_;
