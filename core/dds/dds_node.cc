@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <mutex>
 
 #include "plugthermTypeObject.h"
@@ -22,6 +23,9 @@ int DomainFromEnvironment(int fallback) {
 
 namespace {
 
+// Processes one domain can hold on one host (64 agents, their trainer, the simulator and tools).
+constexpr uint32_t kLoopbackParticipantSlots = 96;
+
 fdds::DomainParticipantQos LoopbackQos(const std::string& name) {
   fdds::DomainParticipantQos qos = fdds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
@@ -37,7 +41,15 @@ fdds::DomainParticipantQos LoopbackQos(const std::string& name) {
   // Bursts of many zones overflow small socket buffers (the kernel caps these at rmem_max).
   udp->receiveBufferSize = 4 * 1024 * 1024;
   udp->sendBufferSize = 4 * 1024 * 1024;
+  // Discovery by unicast to every participant slot on this host (a locator without a port stands
+  // for slots 0 .. maxInitialPeersRange - 1). Fast DDS's default covers 4 slots and loopback has
+  // no multicast flag: a dashboard started beside a 3-zone run then saw every zone within 2.5 s
+  // in 3 of 8 tries; with all slots covered, in 8 of 8.
+  udp->maxInitialPeersRange = kLoopbackParticipantSlots;
   qos.transport().user_transports.push_back(udp);
+  eprosima::fastrtps::rtps::Locator_t localhost;
+  eprosima::fastrtps::rtps::IPLocator::setIPv4(localhost, 127, 0, 0, 1);
+  qos.wire_protocol().builtin.initialPeersList.push_back(localhost);
   return qos;
 }
 
