@@ -44,7 +44,8 @@ sleep 1
 tmux has-session -t "$session" 2>/dev/null && fail "watch did not quit on q"
 
 # piped, watch prints plain lines.
-"$DASH" --domain "$DOMAIN" watch --timeout 2.5 > "$OUT/watch_plain.txt"
+# Given time for discovery on a busy machine (it has taken over 2.5 s under ctest -j2).
+"$DASH" --domain "$DOMAIN" watch --timeout 8 > "$OUT/watch_plain.txt"
 grep -q "^zone0 " "$OUT/watch_plain.txt" || fail "piped watch printed no rows"
 
 # book: a gap made on purpose is reported.
