@@ -4,7 +4,7 @@ namespace plugtherm::control {
 namespace {
 
 void ReadNetworkKeys(TomlKeys& k, learning::MlpShape& network) {
-  const bool action_input = network.outputs == 1;
+  const bool action_input = learning::ActionEncodingOf(network) == learning::ActionEncoding::kActionInput;
   std::string encoding = action_input ? "action_input" : "output_per_action";
   std::vector<int> hidden = network.hidden;
   k.Get("action_encoding", encoding);

@@ -8,11 +8,11 @@ namespace {
 // The action input's value: the set-point change in kelvin, so the actions keep their order.
 constexpr float kActionCode[kActionCount] = {0.0f, 1.0f, -1.0f};
 
-ActionEncoding EncodingOf(const MlpShape& shape) {
+}  // namespace
+
+ActionEncoding ActionEncodingOf(const MlpShape& shape) {
   return shape.outputs == 1 ? ActionEncoding::kActionInput : ActionEncoding::kOutputPerAction;
 }
-
-}  // namespace
 
 MlpShape QNetworkShape(ActionEncoding encoding, std::vector<int> hidden) {
   if (encoding == ActionEncoding::kActionInput) return MlpShape{kStateSize + 1, std::move(hidden), 1};
@@ -24,7 +24,7 @@ bool IsQNetworkShape(const MlpShape& shape) {
          (shape.inputs == kStateSize + 1 && shape.outputs == 1);
 }
 
-QModel::QModel(MlpShape shape) : mlp_(std::move(shape)), encoding_(EncodingOf(mlp_.shape())) {
+QModel::QModel(MlpShape shape) : mlp_(std::move(shape)), encoding_(ActionEncodingOf(mlp_.shape())) {
   input_mean_ = Eigen::VectorXf::Zero(mlp_.shape().inputs);
   input_scale_ = Eigen::VectorXf::Ones(mlp_.shape().inputs);
 }

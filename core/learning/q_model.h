@@ -27,6 +27,8 @@ enum class ActionEncoding { kOutputPerAction, kActionInput };
 MlpShape QNetworkShape(ActionEncoding encoding, std::vector<int> hidden);
 // False for a shape that is neither encoding.
 bool IsQNetworkShape(const MlpShape& shape);
+// The encoding of a shape that IsQNetworkShape accepts.
+ActionEncoding ActionEncodingOf(const MlpShape& shape);
 
 class QModel {
  public:
