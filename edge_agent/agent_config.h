@@ -21,7 +21,8 @@ struct AgentConfig {
   bool lockstep = false;          // simulated time: the clock follows ZoneState.time_s
   int stale_periods = 3;          // no reading for this many periods: hold and flag it
   bool exit_with_parent = false;  // stop when the process that started us is gone (co-simulation)
-  control::ControllerConfig controller;
+  // The product's learning controller unless the file's `controller` key names another.
+  control::ControllerConfig controller = control::PresetConfig(control::ControllerVariant::kNfq);
 };
 
 // Reads `path` into `config` (keys not in the file keep their values).

@@ -25,7 +25,12 @@ TEST(AgentConfig, TheExampleLoadsAndValidates) {
 TEST(AgentConfig, NetworkShapeFromEncodingAndHiddenUnits) {
   AgentConfig c;
   ASSERT_TRUE(LoadAgentConfig(Write("action_encoding = \"action_input\"\nhidden_units = [12, 8]\n"), c).ok());
+  // The default controller (nfq) adds the set-point and the hour to the 4 sensor values.
+  EXPECT_EQ(c.controller.network, (learning::MlpShape{7, {12, 8}, 1}));
+  c = {};
+  ASSERT_TRUE(LoadAgentConfig(Write("controller = \"nfq-paper\"\naction_encoding = \"action_input\"\nhidden_units = [12, 8]\n"), c).ok());
   EXPECT_EQ(c.controller.network, (learning::MlpShape{5, {12, 8}, 1}));
+  EXPECT_EQ(c.controller.variant, control::ControllerVariant::kNfqPaper);
   c = {};
   auto s = LoadAgentConfig(Write("hidden_units = [12, 0]\n"), c);
   ASSERT_FALSE(s.ok());

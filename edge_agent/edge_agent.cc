@@ -35,7 +35,7 @@ void Log(const AgentConfig& c, const std::string& line) { fmt::print(stderr, "pl
 // which one answered.
 class EdgeAgent::RemoteRetrainer final : public control::Retrainer {
  public:
-  explicit RemoteRetrainer(EdgeAgent& agent) : agent_(agent), fallback_(agent.config_.controller.nfq) {}
+  explicit RemoteRetrainer(EdgeAgent& agent) : agent_(agent), fallback_(agent.config_.controller) {}
 
   Result<learning::QModel> Retrain(const control::RetrainRequest& r, const std::vector<control::Transition>& ts) override {
     msg::TrainRequest m;

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   using plugtherm::edge::AgentConfig;
   AgentConfig config;
   config.domain_id = plugtherm::dds::DomainFromEnvironment(0);
-  std::string config_file, trainer;
+  std::string config_file, trainer, variant;
   CLI::App app{"plugtherm-edge: the learning thermostat's agent (one zone)"};
   app.add_option("--config", config_file, "TOML configuration (deploy/config/edge.example.toml)");
   // Flags override the file: parse the file first, then the command line again.
@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   std::string state_dir, profile;
   double timeout = -1;
   bool lockstep = false;
+  app.add_option("--controller", variant, "learning controller: nfq (default) or nfq-paper; the file's keys apply on top")
+      ->check(CLI::IsMember({"nfq", "nfq-paper"}));
   app.add_option("--zone", zone, "zone id");
   app.add_option("--domain", domain, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   app.add_option("--profile", profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
@@ -43,11 +45,17 @@ int main(int argc, char** argv) {
   app.add_flag("--exit-with-parent", exit_with_parent, "stop when the parent process is gone (plugtherm-sim uses it)");
   CLI11_PARSE(app, argc, argv);
 
+  if (!variant.empty()) config.controller = plugtherm::control::PresetConfig(*plugtherm::control::ParseControllerVariant(variant));
   if (!config_file.empty()) {
     if (auto s = plugtherm::edge::LoadAgentConfig(config_file, config); !s.ok()) {
       fmt::print(stderr, "plugtherm-edge: {}\n", s.ToString());
       return 2;
     }
+  }
+  if (!variant.empty() && variant != plugtherm::control::ToString(config.controller.variant)) {
+    fmt::print(stderr, "plugtherm-edge: {} names controller {}, --controller says {}\n", config_file,
+               plugtherm::control::ToString(config.controller.variant), variant);
+    return 2;
   }
   if (!zone.empty()) config.zone_id = zone;
   if (domain >= 0) config.domain_id = domain;

@@ -21,17 +21,24 @@ int main(int argc, char** argv) {
   app.add_option("--state-dir", config.state_dir, "where book.sqlite and models.sqlite live");
   app.add_option("--workers", config.workers, "zones trained at once")->check(CLI::Range(1, 64));
   app.add_flag("--exit-with-parent", config.exit_with_parent, "stop when the parent process is gone (plugtherm-sim uses it)");
-  std::string controller_config;
+  std::string controller_config, variant = "nfq";
+  app.add_option("--controller", variant, "the agents' learning controller: nfq or nfq-paper")
+      ->check(CLI::IsMember({"nfq", "nfq-paper"}));
   app.add_option("--controller-config", controller_config,
                  "TOML of controller keys; the NFQ settings must match the agents' (plugtherm-sim passes the same file)");
   CLI11_PARSE(app, argc, argv);
+  const auto v = *plugtherm::control::ParseControllerVariant(variant);
+  config.controller = plugtherm::control::PresetConfig(v);
   if (!controller_config.empty()) {
-    plugtherm::control::ControllerConfig cc;
-    if (auto s = plugtherm::control::LoadControllerConfig(controller_config, cc); !s.ok()) {
+    if (auto s = plugtherm::control::LoadControllerConfig(controller_config, config.controller); !s.ok()) {
       fmt::print(stderr, "plugtherm-trainer: {}\n", s.ToString());
       return 2;
     }
-    config.nfq = cc.nfq;
+  }
+  if (config.controller.variant != v) {
+    fmt::print(stderr, "plugtherm-trainer: {} names controller {}, --controller says {}\n", controller_config,
+               plugtherm::control::ToString(config.controller.variant), variant);
+    return 2;
   }
   auto service = plugtherm::trainer::TrainerService::Create(config);
   if (!service.ok()) {

@@ -160,7 +160,7 @@ void TrainerService::Worker() {
 }
 
 void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook& book) {
-  auto base = learning::DecodeQModel(m.base_model(), config_.network);
+  auto base = learning::DecodeQModel(m.base_model(), config_.controller.network);
   if (!base.ok()) {
     Log(fmt::format("request {} of zone {} refused: {}", m.request_id(), m.zone_id(), base.status().message()));
     return;
@@ -178,7 +178,7 @@ void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook&
   request.init_seed = m.init_seed();
   request.base_version = m.base_version();
   request.base_model = std::move(base).value();
-  auto model = control::RetrainNfq(config_.nfq, request, *transitions);
+  auto model = control::RetrainNfq(config_.controller, request, *transitions);
   if (!model.ok()) {
     Log(fmt::format("retrain of zone {} failed: {}", m.zone_id(), model.status().message()));
     return;

@@ -18,6 +18,7 @@
 
 #include "core/dds/dds_node.h"
 #include "core/dds/topics.h"
+#include "core/control/controller_config.h"
 #include "core/learning/nfq_trainer.h"
 #include "core/storage/model_registry.h"
 #include "core/storage/transitions_book.h"
@@ -30,8 +31,8 @@ struct TrainerConfig {
   std::string state_dir = ".";
   int workers = 2;
   bool exit_with_parent = false;  // stop when the process that started us is gone (co-simulation)
-  learning::NfqConfig nfq;
-  learning::MlpShape network;
+  // The learning settings of the agents it serves (the same controller keys and variant).
+  control::ControllerConfig controller = control::PresetConfig(control::ControllerVariant::kNfq);
 };
 
 class TrainerService {

@@ -13,6 +13,9 @@ add_library(plugtherm_sim STATIC
   experiment/season_run.cc
   experiment/report.cc
   experiment/table1.cc
+  experiment/objective.cc
+  experiment/compare.cc
+  experiment/compare_report.cc
   controllers/controller_factory.cc
   controllers/nfq_zone_controller.cc
   controllers/oracle_controller.cc
@@ -32,6 +35,7 @@ add_executable(plugtherm-sim
   cli/scenario_inputs.cc
   cli/run_command.cc
   cli/table1_command.cc
+  cli/compare_command.cc
 )
 target_compile_definitions(plugtherm-sim PRIVATE PLUGTHERM_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(plugtherm-sim PRIVATE plugtherm_sim plugtherm_toy CLI11::CLI11)

@@ -5,6 +5,32 @@
 
 namespace plugtherm::control {
 
+const char* ToString(ControllerVariant v) { return v == ControllerVariant::kNfq ? "nfq" : "nfq-paper"; }
+
+Result<ControllerVariant> ParseControllerVariant(const std::string& text) {
+  if (text == "nfq") return ControllerVariant::kNfq;
+  if (text == "nfq-paper") return ControllerVariant::kNfqPaper;
+  return Status::InvalidArgument(fmt::format("controller '{}': 'nfq' or 'nfq-paper'", text));
+}
+
+ControllerConfig PresetConfig(ControllerVariant variant) {
+  ControllerConfig c;
+  c.variant = variant;
+  if (variant == ControllerVariant::kNfqPaper) return c;
+  c.features = {.setpoint = true, .hour_of_day = true};
+  c.network = learning::QNetworkShape(learning::ActionEncoding::kActionInput, {10, 10}, FeatureCount(c.features));
+  c.nfq.gamma = 0.9;
+  c.comfort_guard = true;
+  c.guard_band = 0.15;
+  c.retrain_on_terminal = false;
+  c.terminals_end_episodes = false;
+  c.comfort_penalty = 1.0;
+  c.switch_margin = 0.02;
+  c.mask_bound_actions = true;
+  c.radiant_sensor = true;
+  return c;
+}
+
 Status ValidateNfqConfig(const learning::NfqConfig& nfq) {
   if (!(nfq.gamma >= 0 && nfq.gamma < 1)) return Status::InvalidArgument("gamma must be in [0, 1)");
   if (nfq.iterations < 1 || nfq.epochs < 1)
@@ -19,9 +45,16 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
   if (!(c.tradeoff >= 0 && c.tradeoff <= 1))
     return Status::InvalidArgument(fmt::format("tradeoff {} outside 0..1", c.tradeoff));
   if (!(c.bounds.min_c <= c.bounds.max_c)) return Status::InvalidArgument("set-point bounds min exceeds max");
-  if (!learning::IsQNetworkShape(c.network))
-    return Status::InvalidArgument(
-        "network must have 4 inputs and 3 outputs, or 5 inputs (state and action) and 1 output");
+  if (!learning::IsQNetworkShape(c.network) || learning::FeatureCountOf(c.network) != FeatureCount(c.features))
+    return Status::InvalidArgument(fmt::format(
+        "network must have {} inputs and 3 outputs, or {} inputs (features and action) and 1 output", FeatureCount(c.features),
+        FeatureCount(c.features) + 1));
+  if (!(c.comfort_penalty >= 0 && c.comfort_penalty <= 100))
+    return Status::InvalidArgument(fmt::format("comfort_penalty {} outside 0..100", c.comfort_penalty));
+  if (!(c.guard_band >= 0 && c.guard_band <= c.comfort_limit))
+    return Status::InvalidArgument(fmt::format("guard_band {} outside 0..comfort_limit", c.guard_band));
+  if (!(c.switch_margin >= 0 && c.switch_margin <= 10))
+    return Status::InvalidArgument(fmt::format("switch_margin {} outside 0..10", c.switch_margin));
   return ValidateNfqConfig(c.nfq);
 }
 

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "core/control/comfort_assumptions.h"
+#include "core/control/features.h"
 #include "core/control/rules.h"
 #include "core/learning/exploration.h"
 #include "core/learning/nfq_trainer.h"
@@ -12,7 +14,15 @@
 
 namespace plugtherm::control {
 
+// nfq-paper: the paper's controller as published (the struct's defaults below).
+// nfq: the product's default, which changes what the paper leaves open or gets wrong
+// (PresetConfig; README "The default learning controller" says what each change bought).
+enum class ControllerVariant { kNfq, kNfqPaper };
+const char* ToString(ControllerVariant v);
+Result<ControllerVariant> ParseControllerVariant(const std::string& text);
+
 struct ControllerConfig {
+  ControllerVariant variant = ControllerVariant::kNfqPaper;
   double tradeoff = 0.5;              // (paper) 0 comfort only .. 1 energy only
   double comfort_limit = 0.75;        // (paper) |PMV| zone of function (EN 15251)
   SetpointBounds bounds;              // (paper) 20..27 C
@@ -31,7 +41,35 @@ struct ControllerConfig {
   learning::ExplorationConfig exploration;
   int min_transitions_to_train = 12;  // two hours of data before the first fit
   uint64_t seed = 1;
+
+  // Where nfq departs from the paper; every one off (the paper's rule) in nfq-paper.
+  FeatureConfig features;             // inputs beyond the four sensor values
+  // Whenever |PMV| > comfort_limit during occupancy, step toward comfort (within the bounds),
+  // at every trade-off. Off: the paper's failsafe, only on the step after a terminal cost.
+  bool comfort_guard = false;
+  // With the guard: once |PMV| is within this much of the limit, the policy may not move the
+  // set-point further from comfort (else it walks back into the guard, step after step).
+  double guard_band = 0;
+  bool retrain_on_terminal = true;     // (paper) retrain after every terminal cost
+  bool terminals_end_episodes = true;  // (paper) a terminal's target is not bootstrapped
+  // Added to the standardised cost of a step that ends with |PMV| > comfort_limit, so the
+  // learner avoids the states where the guard must act, whatever the trade-off.
+  double comfort_penalty = 0;
+  // Keep the set-point unless another action's Q is lower by more than this (normalised-return
+  // units): a noisy fit otherwise flips the set-point up and down step after step.
+  double switch_margin = 0;
+  // The thermostat has a globe (mean radiant) sensor, so PMV uses the measured radiant
+  // temperature. Without it PMV takes the radiant temperature as the air's, and in the Athens
+  // office the walls run 1.4 K warmer than the air in summer and 1.2 K colder in winter
+  // (medians), so the controller settles where it feels neutral and the occupants do not.
+  bool radiant_sensor = false;
+  // Never choose a move past a set-point bound (it would leave the set-point as it is while
+  // being learnt as a move).
+  bool mask_bound_actions = false;
 };
+
+// The settings of a variant; other keys are then read on top.
+ControllerConfig PresetConfig(ControllerVariant variant);
 
 // Values no controller can run with (tradeoff outside 0..1, gamma outside [0, 1), no epochs,
 // negative weight decay, a network that is neither action encoding): an error naming the value.

@@ -3,16 +3,18 @@
 namespace plugtherm::control {
 namespace {
 
-void ReadNetworkKeys(TomlKeys& k, learning::MlpShape& network) {
+// The network's inputs follow the features, so the shape is rebuilt after both are read.
+void ReadNetworkKeys(TomlKeys& k, const FeatureConfig& features, learning::MlpShape& network) {
   const bool action_input = learning::ActionEncodingOf(network) == learning::ActionEncoding::kActionInput;
   std::string encoding = action_input ? "action_input" : "output_per_action";
   std::vector<int> hidden = network.hidden;
   k.Get("action_encoding", encoding);
   k.Get("hidden_units", hidden);
+  const int n = FeatureCount(features);
   if (encoding == "action_input")
-    network = learning::QNetworkShape(learning::ActionEncoding::kActionInput, hidden);
+    network = learning::QNetworkShape(learning::ActionEncoding::kActionInput, hidden, n);
   else if (encoding == "output_per_action")
-    network = learning::QNetworkShape(learning::ActionEncoding::kOutputPerAction, hidden);
+    network = learning::QNetworkShape(learning::ActionEncoding::kOutputPerAction, hidden, n);
   else
     k.Refuse("action_encoding", fmt::format("'output_per_action' or 'action_input', not '{}'", encoding));
 }
@@ -20,6 +22,12 @@ void ReadNetworkKeys(TomlKeys& k, learning::MlpShape& network) {
 }  // namespace
 
 void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
+  std::string variant = ToString(cc.variant);
+  k.Get("controller", variant);
+  if (auto v = ParseControllerVariant(variant); !v.ok())
+    k.Refuse("controller", fmt::format("'nfq' or 'nfq-paper', not '{}'", variant));
+  else if (*v != cc.variant)
+    cc = PresetConfig(*v);
   k.Get("tradeoff", cc.tradeoff);
   k.Get("seed", cc.seed);
   k.Get("setpoint_min_c", cc.bounds.min_c);
@@ -45,7 +53,17 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("center_targets", cc.nfq.center_targets);
   k.Get("exploration_sigma", cc.exploration.sigma);
   k.Get("exploration_floor", cc.exploration.floor);
-  ReadNetworkKeys(k, cc.network);
+  k.Get("feature_setpoint", cc.features.setpoint);
+  k.Get("feature_hour_of_day", cc.features.hour_of_day);
+  k.Get("comfort_guard", cc.comfort_guard);
+  k.Get("guard_band", cc.guard_band);
+  k.Get("retrain_on_terminal", cc.retrain_on_terminal);
+  k.Get("terminals_end_episodes", cc.terminals_end_episodes);
+  k.Get("comfort_penalty", cc.comfort_penalty);
+  k.Get("switch_margin", cc.switch_margin);
+  k.Get("mask_bound_actions", cc.mask_bound_actions);
+  k.Get("radiant_sensor", cc.radiant_sensor);
+  ReadNetworkKeys(k, cc.features, cc.network);
 }
 
 Status LoadControllerConfig(const std::string& path, ControllerConfig& config) {
@@ -56,6 +74,16 @@ Status LoadControllerConfig(const std::string& path, ControllerConfig& config) {
   if (Status s = keys.Finish(); !s.ok()) return s;
   if (Status s = ValidateControllerConfig(config); !s.ok()) return Status::InvalidArgument(path + ": " + s.message());
   return Status::Ok();
+}
+
+Result<ControllerConfig> ControllerConfigFor(ControllerVariant variant, const std::string& path) {
+  ControllerConfig config = PresetConfig(variant);
+  if (path.empty()) return config;
+  if (Status s = LoadControllerConfig(path, config); !s.ok()) return s;
+  if (config.variant != variant)
+    return Status::InvalidArgument(fmt::format("{}: key controller is '{}' but '{}' was asked for", path,
+                                               ToString(config.variant), ToString(variant)));
+  return config;
 }
 
 }  // namespace plugtherm::control

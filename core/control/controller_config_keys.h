@@ -16,4 +16,8 @@ void ReadControllerKeys(TomlKeys& keys, ControllerConfig& config);
 // A file of controller keys only: parse, read, refuse unknown keys and invalid values.
 Status LoadControllerConfig(const std::string& path, ControllerConfig& config);
 
+// The variant's preset with the keys of `path` (if not empty) on top; an error if the file's
+// `controller` key names another variant.
+Result<ControllerConfig> ControllerConfigFor(ControllerVariant variant, const std::string& path);
+
 }  // namespace plugtherm::control

@@ -15,6 +15,21 @@ learning::StateVector ToState(const Observation& o) {
 
 int64_t DayIndex(LocalSeconds t) { return t >= 0 ? t / 86400 : (t - 86399) / 86400; }
 
+bool Allows(uint8_t allowed, Action a) { return (allowed >> static_cast<int>(a)) & 1u; }
+
+// The lowest Q among the allowed actions; ties go to the first (keep before a move).
+Action Greedy(const learning::QValues& q, uint8_t allowed) {
+  Action best = Action::kKeep;
+  float best_q = std::numeric_limits<float>::infinity();
+  for (int a = 0; a < learning::kActionCount; ++a) {
+    if (Allows(allowed, static_cast<Action>(a)) && q[static_cast<size_t>(a)] < best_q) {
+      best_q = q[static_cast<size_t>(a)];
+      best = static_cast<Action>(a);
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 const char* ToString(SetpointSource s) {
@@ -36,7 +51,7 @@ DecisionCycle::DecisionCycle(ControllerConfig config, std::string zone_id, stora
       clock_(clock),
       rng_(config_.seed),
       options_(std::move(options)),
-      embedded_(config_.nfq),
+      embedded_(config_),
       model_(config_.network),
       cost_(config_.tradeoff),
       epsilon_(config_.exploration),
@@ -112,10 +127,12 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   d.transition_recorded = true;
 
   const double gamma = config_.nfq.gamma;
-  const double target = t.terminal ? config_.nfq.terminal_q
-                                   : (1 - gamma) * cost_.Cost(t.energy_kwh, std::fabs(t.next_pmv)) +
-                                         gamma * *std::min_element(q_next.begin(), q_next.end());
-  d.td_error = target - model_.Evaluate(p.state)[static_cast<size_t>(p.action)];
+  const Action next_best = Greedy(q_next, AllowedActions(config_, t.setpoint_c));
+  const double target = t.terminal && config_.terminals_end_episodes
+                            ? config_.nfq.terminal_q
+                            : (1 - gamma) * StepCost(config_, cost_, t.energy_kwh, t.next_pmv) +
+                                  gamma * q_next[static_cast<size_t>(next_best)];
+  d.td_error = target - model_.Evaluate(p.features)[static_cast<size_t>(p.action)];
   epsilon_.Update(d.td_error);
   stats_.td_squared_sum += d.td_error * d.td_error;
   ++stats_.td_count;
@@ -148,14 +165,29 @@ bool DecisionCycle::Retrain() {
   return true;
 }
 
-Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, SetpointSource& source) {
+Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, SetpointSource& source) {
   if (rng_.Uniform() < epsilon_.epsilon()) {
     source = SetpointSource::kExploration;
     ++stats_.explorations;
-    return static_cast<Action>(rng_.Below(learning::kActionCount));
+    if (allowed == learning::kAllActions) return static_cast<Action>(rng_.Below(learning::kActionCount));
+    Action options[learning::kActionCount];
+    uint32_t n = 0;
+    for (int a = 0; a < learning::kActionCount; ++a)
+      if (Allows(allowed, static_cast<Action>(a))) options[n++] = static_cast<Action>(a);
+    return options[rng_.Below(n)];
   }
   source = SetpointSource::kPolicy;
-  return static_cast<Action>(std::min_element(q.begin(), q.end()) - q.begin());
+  const Action best = Greedy(q, allowed);
+  if (best != Action::kKeep && Allows(allowed, Action::kKeep) &&
+      q[static_cast<size_t>(Action::kKeep)] - q[static_cast<size_t>(best)] <= config_.switch_margin)
+    return Action::kKeep;
+  return best;
+}
+
+std::optional<Action> DecisionCycle::GuardAction(double pmv, uint8_t allowed) const {
+  if (!config_.comfort_guard || std::fabs(pmv) <= config_.comfort_limit) return std::nullopt;
+  const Action toward_comfort = FailsafeAction(pmv);
+  return Allows(allowed, toward_comfort) ? toward_comfort : Action::kKeep;
 }
 
 Decision DecisionCycle::Step(const Observation& obs) {
@@ -179,34 +211,43 @@ Decision DecisionCycle::Step(const Observation& obs) {
   }
   d.pmv = *pmv;
   const learning::StateVector state = ToState(obs);
+  const learning::FeatureVector features = MakeFeatures(config_.features, state, setpoint_c_, now);
 
   bool terminal = false;
   // One evaluation serves the pending transition's TD error and this step's decision, unless a
   // retrain replaces the model in between.
-  learning::QValues q = model_.Evaluate(state);
+  learning::QValues q = model_.Evaluate(features);
   if (pending_) terminal = ClosePending(state, q, d.pmv, obs, d);
   d.terminal = terminal;
   d.epsilon = epsilon_.epsilon();
 
   const int64_t today = DayIndex(now);
   const bool new_day = occupied && today != last_trained_day_;
-  if (terminal || new_day) {
+  if ((terminal && config_.retrain_on_terminal) || new_day) {
     d.retrained = Retrain();
-    if (d.retrained) q = model_.Evaluate(state);
+    if (d.retrained) q = model_.Evaluate(features);
     if (occupied) last_trained_day_ = today;
   }
   if (!occupied) return d;
 
   SetpointSource source = SetpointSource::kFailsafe;
+  uint8_t allowed = AllowedActions(config_, setpoint_c_);
+  if (config_.comfort_guard && std::fabs(d.pmv) > config_.comfort_limit - config_.guard_band) {
+    const Action away = d.pmv > 0 ? Action::kIncrease : Action::kDecrease;
+    allowed = static_cast<uint8_t>(allowed & ~(1u << static_cast<int>(away)));
+  }
   Action action;
-  if (terminal) {
+  if (terminal && !config_.comfort_guard) {
     action = FailsafeAction(d.pmv);
     ++stats_.failsafe_actions;
+  } else if (const auto guard = GuardAction(d.pmv, allowed)) {
+    action = *guard;
+    ++stats_.failsafe_actions;
   } else {
-    action = ChooseGreedyOrExplore(q, source);
+    action = ChooseGreedyOrExplore(q, allowed, source);
   }
   setpoint_c_ = ApplyAction(setpoint_c_, action, config_.bounds);
-  pending_ = Pending{now, state, action, d.pmv, setpoint_c_};
+  pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_};
   ++stats_.decisions;
   d.setpoint_c = setpoint_c_;
   d.source = source;

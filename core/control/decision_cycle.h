@@ -106,6 +106,7 @@ class DecisionCycle {
   struct Pending {
     LocalSeconds time;
     learning::StateVector state;
+    learning::FeatureVector features;
     Action action;
     double pmv;
     double setpoint_c;
@@ -121,7 +122,9 @@ class DecisionCycle {
                     const Observation& obs, Decision& d);
   // Refits the model to the whole book; false when there is too little data yet.
   bool Retrain();
-  Action ChooseGreedyOrExplore(const learning::QValues& q, SetpointSource& source);
+  Action ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, SetpointSource& source);
+  // The comfort guard's move when |PMV| is past the limit, or nothing when it need not act.
+  std::optional<Action> GuardAction(double pmv, uint8_t allowed) const;
 
   ControllerConfig config_;
   std::string zone_id_;

@@ -6,7 +6,7 @@
 
 namespace plugtherm::control {
 
-Result<learning::QModel> RetrainNfq(const learning::NfqConfig& config, const RetrainRequest& request,
+Result<learning::QModel> RetrainNfq(const ControllerConfig& config, const RetrainRequest& request,
                                     const std::vector<Transition>& transitions) {
   if (request.up_to_seq < 1 || static_cast<size_t>(request.up_to_seq) > transitions.size())
     return Status::InvalidArgument(fmt::format("retrain zone {}: up_to_seq {} but {} transitions", request.zone_id,
@@ -17,7 +17,7 @@ Result<learning::QModel> RetrainNfq(const learning::NfqConfig& config, const Ret
   const CostModel cost = ReplayCostModel(batch, request.tradeoff);
   learning::QModel model = request.base_model;
   Random rng(request.init_seed);
-  learning::NfqTrainer(config).Retrain(model, BuildTrainingSet(batch, cost), rng, /*model_is_trained=*/true);
+  learning::NfqTrainer(config.nfq).Retrain(model, BuildTrainingSet(batch, cost, config), rng, /*model_is_trained=*/true);
   return model;
 }
 

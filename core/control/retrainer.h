@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/control/controller_config.h"
 #include "core/control/transition.h"
 #include "core/learning/nfq_trainer.h"
 #include "core/learning/q_model.h"
@@ -34,19 +35,19 @@ class Retrainer {
 };
 
 // The NFQ retrain itself: costs recomputed from the raw energy and PMV with a scaler replayed
-// over the transitions, then NFQ from the base model.
-Result<learning::QModel> RetrainNfq(const learning::NfqConfig& config, const RetrainRequest& request,
+// over the transitions, features rebuilt, then NFQ (config.nfq) from the base model.
+Result<learning::QModel> RetrainNfq(const ControllerConfig& config, const RetrainRequest& request,
                                     const std::vector<Transition>& transitions);
 
 class EmbeddedRetrainer final : public Retrainer {
  public:
-  explicit EmbeddedRetrainer(learning::NfqConfig config) : config_(config) {}
+  explicit EmbeddedRetrainer(ControllerConfig config) : config_(std::move(config)) {}
   Result<learning::QModel> Retrain(const RetrainRequest& request, const std::vector<Transition>& transitions) override {
     return RetrainNfq(config_, request, transitions);
   }
 
  private:
-  learning::NfqConfig config_;
+  ControllerConfig config_;
 };
 
 }  // namespace plugtherm::control

@@ -2,32 +2,51 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace plugtherm::learning {
 namespace {
 
 struct Batch {
-  Eigen::MatrixXf states, next_states;  // kStateSize x N, raw
+  Eigen::MatrixXf states, next_states;  // features x N, raw
   std::vector<int> actions;
   Eigen::VectorXf costs;
   std::vector<bool> terminal;
+  std::vector<uint8_t> next_actions;
+  bool all_next_actions = true;
 };
 
-Batch ToBatch(const std::vector<TrainingSample>& samples) {
+Batch ToBatch(const std::vector<TrainingSample>& samples, int features) {
   const auto n = static_cast<Eigen::Index>(samples.size());
-  Batch b{Eigen::MatrixXf(kStateSize, n), Eigen::MatrixXf(kStateSize, n), std::vector<int>(samples.size()),
-          Eigen::VectorXf(n), std::vector<bool>(samples.size())};
+  Batch b{Eigen::MatrixXf(features, n), Eigen::MatrixXf(features, n), std::vector<int>(samples.size()),
+          Eigen::VectorXf(n), std::vector<bool>(samples.size()), std::vector<uint8_t>(samples.size()), true};
   for (Eigen::Index j = 0; j < n; ++j) {
     const TrainingSample& s = samples[static_cast<size_t>(j)];
-    for (int i = 0; i < kStateSize; ++i) {
-      b.states(i, j) = s.state[i];
-      b.next_states(i, j) = s.next_state[i];
+    for (int i = 0; i < features; ++i) {
+      b.states(i, j) = s.state[static_cast<size_t>(i)];
+      b.next_states(i, j) = s.next_state[static_cast<size_t>(i)];
     }
     b.actions[static_cast<size_t>(j)] = s.action;
     b.costs[j] = s.cost;
     b.terminal[static_cast<size_t>(j)] = s.terminal;
+    b.next_actions[static_cast<size_t>(j)] = s.next_actions;
+    b.all_next_actions = b.all_next_actions && s.next_actions == kAllActions;
   }
   return b;
+}
+
+// min_a Q(s', a) over the actions each next state allows.
+Eigen::VectorXf NextMin(const QModel& model, const Batch& batch) {
+  const Eigen::MatrixXf q = model.EvaluateAll(batch.next_states);
+  if (batch.all_next_actions) return q.colwise().minCoeff().transpose();
+  Eigen::VectorXf out(q.cols());
+  for (Eigen::Index j = 0; j < q.cols(); ++j) {
+    float m = std::numeric_limits<float>::infinity();
+    for (int a = 0; a < kActionCount; ++a)
+      if (batch.next_actions[static_cast<size_t>(j)] & (1u << a)) m = std::min(m, q(a, j));
+    out[j] = std::isfinite(m) ? m : q.col(j).minCoeff();
+  }
+  return out;
 }
 
 float BootstrapBias(const Batch& batch, const Eigen::VectorXf& next_min) {
@@ -51,7 +70,7 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   if (samples.empty()) return stats;
   if (!config_.warm_start || !model_is_trained) model.mlp().InitializeRandom(rng);
 
-  const Batch batch = ToBatch(samples);
+  const Batch batch = ToBatch(samples, model.feature_count());
   model.FitInputScaling(batch.states);
   const Eigen::MatrixXf x = model.FitInputs(batch.states, batch.actions);
   const Eigen::MatrixXf mask = model.FitMask(batch.actions);
@@ -78,7 +97,7 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
     highest += range;
   }
   for (int it = 0; it < config_.iterations; ++it) {
-    Eigen::VectorXf next_min = model.EvaluateAll(batch.next_states).colwise().minCoeff().transpose();
+    Eigen::VectorXf next_min = NextMin(model, batch);
     if (config_.center_targets) next_min.array() -= BootstrapBias(batch, next_min);
     for (Eigen::Index j = 0; j < n; ++j) {
       const float terminal_target = config_.terminal_is_cost_held

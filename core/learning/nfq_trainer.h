@@ -41,12 +41,17 @@ struct NfqConfig {
   RpropConfig rprop;
 };
 
+inline constexpr uint8_t kAllActions = (1u << kActionCount) - 1;
+
 struct TrainingSample {
-  StateVector state;
+  FeatureVector state{};
   int action = 0;
-  StateVector next_state;
+  FeatureVector next_state{};
   float cost = 0;  // standardised
   bool terminal = false;
+  // Bit a set: action a can be taken in next_state (a move past a set-point bound cannot);
+  // the bootstrap takes the minimum over these only.
+  uint8_t next_actions = kAllActions;
 };
 
 struct RetrainStats {

@@ -47,7 +47,7 @@ TEST_P(NfqTrainerEncoding, LearnsToMoveTowardsTheCheapState) {
   trainer.Retrain(model, ChainSamples(), rng, false);
   int right = 0;
   for (int x = 0; x < 9; ++x) {
-    const QValues q = model.Evaluate({static_cast<float>(x), 0, 0, 0});
+    const QValues q = model.Evaluate(StateVector{static_cast<float>(x), 0, 0, 0});
     right += q[1] < q[0] && q[1] < q[2];
   }
   EXPECT_GE(right, 8);
@@ -72,7 +72,7 @@ TEST(NfqTrainer, WeightDecayBoundsWeightsOverManyWarmRetrains) {
   EXPECT_LT(model.mlp().parameters().cwiseAbs().maxCoeff(), 10.0f);
   int right = 0;
   for (int x = 0; x < 9; ++x) {
-    const QValues q = model.Evaluate({static_cast<float>(x), 0, 0, 0});
+    const QValues q = model.Evaluate(StateVector{static_cast<float>(x), 0, 0, 0});
     right += q[1] < q[0] && q[1] < q[2];
   }
   EXPECT_GE(right, 8);
@@ -91,8 +91,8 @@ TEST(NfqTrainer, TerminalTransitionsAreNotBootstrapped) {
   QModel model;
   Random rng(2);
   trainer.Retrain(model, samples, rng, false);
-  EXPECT_NEAR(model.Evaluate({1, 0, 0, 0})[0], 2.5f, 0.1f);
-  EXPECT_NEAR(model.Evaluate({0, 0, 0, 0})[0], 0.0f, 0.1f);
+  EXPECT_NEAR(model.Evaluate(StateVector{1, 0, 0, 0})[0], 2.5f, 0.1f);
+  EXPECT_NEAR(model.Evaluate(StateVector{0, 0, 0, 0})[0], 0.0f, 0.1f);
 }
 
 // Every state loops on itself at cost 0 except under action 1, which costs 1: the min over
@@ -129,7 +129,7 @@ TEST(NfqTrainer, CenteredTargetsKeepTheMeanQAtTheMeanCost) {
   greedy_sum /= static_cast<double>(samples.size());
   mean_cost /= static_cast<double>(samples.size());
   EXPECT_NEAR(greedy_sum, mean_cost, 0.05);
-  const QValues q = model.Evaluate({2, 1, 0, 0});
+  const QValues q = model.Evaluate(StateVector{2, 1, 0, 0});
   EXPECT_GT(q[1], q[0] + 0.01f);  // the costly action stays the worst
 }
 
@@ -146,8 +146,8 @@ TEST(NfqTrainer, TerminalTargetIsItsCostHeldButAtLeastTerminalQ) {
   QModel model;
   Random rng(6);
   trainer.Retrain(model, samples, rng, false);
-  EXPECT_NEAR(model.Evaluate({0, 0, 0, 0})[0], 2.0f, 0.1f);  // its own cost, held
-  EXPECT_NEAR(model.Evaluate({1, 0, 0, 0})[0], 0.5f, 0.1f);  // a cheap terminal: terminal_q
+  EXPECT_NEAR(model.Evaluate(StateVector{0, 0, 0, 0})[0], 2.0f, 0.1f);  // its own cost, held
+  EXPECT_NEAR(model.Evaluate(StateVector{1, 0, 0, 0})[0], 0.5f, 0.1f);  // a cheap terminal: terminal_q
 }
 
 TEST(NfqTrainer, DeterministicForTheSameSeed) {

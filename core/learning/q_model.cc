@@ -10,21 +10,33 @@ constexpr float kActionCode[kActionCount] = {0.0f, 1.0f, -1.0f};
 
 }  // namespace
 
+FeatureVector SensorFeatures(const StateVector& state) {
+  FeatureVector f{};
+  for (int i = 0; i < kStateSize; ++i) f[static_cast<size_t>(i)] = state[static_cast<size_t>(i)];
+  return f;
+}
+
 ActionEncoding ActionEncodingOf(const MlpShape& shape) {
   return shape.outputs == 1 ? ActionEncoding::kActionInput : ActionEncoding::kOutputPerAction;
 }
 
-MlpShape QNetworkShape(ActionEncoding encoding, std::vector<int> hidden) {
-  if (encoding == ActionEncoding::kActionInput) return MlpShape{kStateSize + 1, std::move(hidden), 1};
-  return MlpShape{kStateSize, std::move(hidden), kActionCount};
+int FeatureCountOf(const MlpShape& shape) {
+  return ActionEncodingOf(shape) == ActionEncoding::kActionInput ? shape.inputs - 1 : shape.inputs;
+}
+
+MlpShape QNetworkShape(ActionEncoding encoding, std::vector<int> hidden, int features) {
+  if (encoding == ActionEncoding::kActionInput) return MlpShape{features + 1, std::move(hidden), 1};
+  return MlpShape{features, std::move(hidden), kActionCount};
 }
 
 bool IsQNetworkShape(const MlpShape& shape) {
-  return (shape.inputs == kStateSize && shape.outputs == kActionCount) ||
-         (shape.inputs == kStateSize + 1 && shape.outputs == 1);
+  if (shape.outputs != kActionCount && shape.outputs != 1) return false;
+  const int features = FeatureCountOf(shape);
+  return features >= kStateSize && features <= kMaxFeatures;
 }
 
-QModel::QModel(MlpShape shape) : mlp_(std::move(shape)), encoding_(ActionEncodingOf(mlp_.shape())) {
+QModel::QModel(MlpShape shape)
+    : mlp_(std::move(shape)), encoding_(ActionEncodingOf(mlp_.shape())), features_(FeatureCountOf(mlp_.shape())) {
   input_mean_ = Eigen::VectorXf::Zero(mlp_.shape().inputs);
   input_scale_ = Eigen::VectorXf::Ones(mlp_.shape().inputs);
 }
@@ -36,40 +48,40 @@ void QModel::SetInputScaling(Eigen::VectorXf mean, Eigen::VectorXf scale) {
 
 void QModel::FitInputScaling(const Eigen::MatrixXf& states) {
   const Eigen::VectorXf mean = states.rowwise().mean();
-  for (Eigen::Index i = 0; i < kStateSize; ++i) {
+  for (Eigen::Index i = 0; i < features_; ++i) {
     const float var = (states.row(i).array() - mean[i]).square().mean();
     input_mean_[i] = mean[i];
     input_scale_[i] = var > 1e-8f ? 1.0f / std::sqrt(var) : 1.0f;
   }
 }
 
-QValues QModel::Evaluate(const StateVector& state) const {
-  float in[kStateSize + 1];
-  for (int i = 0; i < kStateSize; ++i) in[i] = (state[i] - input_mean_[i]) * input_scale_[i];
+QValues QModel::Evaluate(const FeatureVector& state) const {
+  float in[kMaxFeatures + 1];
+  for (int i = 0; i < features_; ++i) in[i] = (state[static_cast<size_t>(i)] - input_mean_[i]) * input_scale_[i];
   QValues q{};
   if (encoding_ == ActionEncoding::kOutputPerAction) {
     mlp_.ForwardOne(in, q.data());
     return q;
   }
   for (int a = 0; a < kActionCount; ++a) {
-    in[kStateSize] = kActionCode[a];
+    in[features_] = kActionCode[a];
     mlp_.ForwardOne(in, &q[static_cast<size_t>(a)]);
   }
   return q;
 }
 
 Eigen::MatrixXf QModel::ScaleStates(const Eigen::MatrixXf& states) const {
-  return (states.colwise() - input_mean_.head(kStateSize)).array().colwise() * input_scale_.head(kStateSize).array();
+  return (states.colwise() - input_mean_.head(features_)).array().colwise() * input_scale_.head(features_).array();
 }
 
 Eigen::MatrixXf QModel::EvaluateAll(const Eigen::MatrixXf& states) const {
   const Eigen::MatrixXf scaled = ScaleStates(states);
   if (encoding_ == ActionEncoding::kOutputPerAction) return mlp_.Forward(scaled);
   const Eigen::Index n = states.cols();
-  Eigen::MatrixXf in(kStateSize + 1, kActionCount * n);
+  Eigen::MatrixXf in(features_ + 1, kActionCount * n);
   for (int a = 0; a < kActionCount; ++a) {
-    in.block(0, a * n, kStateSize, n) = scaled;
-    in.block(kStateSize, a * n, 1, n).setConstant(kActionCode[a]);
+    in.block(0, a * n, features_, n) = scaled;
+    in.block(features_, a * n, 1, n).setConstant(kActionCode[a]);
   }
   const Eigen::MatrixXf out = mlp_.Forward(in);
   Eigen::MatrixXf q(kActionCount, n);
@@ -80,9 +92,9 @@ Eigen::MatrixXf QModel::EvaluateAll(const Eigen::MatrixXf& states) const {
 Eigen::MatrixXf QModel::FitInputs(const Eigen::MatrixXf& states, const std::vector<int>& actions) const {
   const Eigen::MatrixXf scaled = ScaleStates(states);
   if (encoding_ == ActionEncoding::kOutputPerAction) return scaled;
-  Eigen::MatrixXf in(kStateSize + 1, states.cols());
-  in.topRows(kStateSize) = scaled;
-  for (Eigen::Index j = 0; j < states.cols(); ++j) in(kStateSize, j) = kActionCode[actions[static_cast<size_t>(j)]];
+  Eigen::MatrixXf in(features_ + 1, states.cols());
+  in.topRows(features_) = scaled;
+  for (Eigen::Index j = 0; j < states.cols(); ++j) in(features_, j) = kActionCode[actions[static_cast<size_t>(j)]];
   return in;
 }
 

@@ -21,7 +21,10 @@ TEST(QModel, ShapesOfTheTwoEncodings) {
   EXPECT_TRUE(IsQNetworkShape(QNetworkShape(ActionEncoding::kOutputPerAction, {10, 10})));
   EXPECT_TRUE(IsQNetworkShape(QNetworkShape(ActionEncoding::kActionInput, {10, 10})));
   EXPECT_FALSE(IsQNetworkShape(MlpShape{4, {10}, 1}));
-  EXPECT_FALSE(IsQNetworkShape(MlpShape{5, {10}, 3}));
+  EXPECT_FALSE(IsQNetworkShape(MlpShape{3, {10}, 3}));  // fewer features than the sensors
+  EXPECT_FALSE(IsQNetworkShape(MlpShape{kMaxFeatures + 1, {10}, 3}));
+  EXPECT_FALSE(IsQNetworkShape(MlpShape{6, {10}, 2}));
+  EXPECT_EQ(FeatureCountOf(QNetworkShape(ActionEncoding::kActionInput, {8}, 6)), 6);
   EXPECT_EQ(QModel(QNetworkShape(ActionEncoding::kActionInput, {8})).encoding(), ActionEncoding::kActionInput);
   EXPECT_EQ(QModel().encoding(), ActionEncoding::kOutputPerAction);
 }
@@ -35,7 +38,7 @@ TEST_P(QModelEncoding, BatchEvaluationEqualsOneStateAtATime) {
   const Eigen::MatrixXf all = m.EvaluateAll(states);
   ASSERT_EQ(all.rows(), kActionCount);
   for (int j = 0; j < 2; ++j) {
-    const QValues q = m.Evaluate({states(0, j), states(1, j), states(2, j), states(3, j)});
+    const QValues q = m.Evaluate(StateVector{states(0, j), states(1, j), states(2, j), states(3, j)});
     for (int a = 0; a < kActionCount; ++a) EXPECT_NEAR(all(a, j), q[static_cast<size_t>(a)], 1e-5f);
   }
 }

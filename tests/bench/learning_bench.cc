@@ -46,7 +46,7 @@ void BM_NfqRetrain(benchmark::State& state) {
   const control::ControllerConfig cfg;
   const auto book = SyntheticBook(n);
   const auto cost = control::ReplayCostModel(book, 0.5);
-  const auto samples = control::BuildTrainingSet(book, cost);
+  const auto samples = control::BuildTrainingSet(book, cost, cfg);
   learning::NfqTrainer trainer(cfg.nfq);
   Random rng(1);
   for (auto _ : state) {

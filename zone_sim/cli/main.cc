@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include "zone_sim/cli/bestest_command.h"
+#include "zone_sim/cli/compare_command.h"
 #include "zone_sim/cli/learn_demo_command.h"
 #include "zone_sim/cli/pmv_command.h"
 #include "zone_sim/cli/run_command.h"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   plugtherm::sim_cli::RegisterBestestCommand(app);
   plugtherm::sim_cli::RegisterRunCommand(app);
   plugtherm::sim_cli::RegisterTable1Command(app);
+  plugtherm::sim_cli::RegisterCompareCommand(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

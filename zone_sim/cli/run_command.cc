@@ -41,7 +41,9 @@ int RunRunCommand(const RunArgs& a) {
   o.zones = a.zones;
   o.seed = a.seed;
   o.controller = *controller;
-  o.config = inputs->controller;
+  auto config = inputs->Controller(controller->variant);
+  if (!config.ok()) return Fail(config.status());
+  o.config = *config;
   o.config.tradeoff = a.tradeoff;
   o.config.seed = a.seed;
   o.record_trajectory = !a.csv.empty();
@@ -71,7 +73,7 @@ void RegisterRunCommand(CLI::App& app) {
   AddScenarioOptions(*cmd, args->scenario);
   cmd->add_option("--season", args->season, "winter (1 Jan - 31 Mar) or summer (1 Jun - 31 Aug)")
       ->check(CLI::IsMember({"winter", "summer"}));
-  cmd->add_option("--controller", args->controller, "rbc:C, schedule, nfq or oracle")->required();
+  cmd->add_option("--controller", args->controller, "rbc:C, schedule, nfq, nfq-paper or oracle")->required();
   cmd->add_option("--tradeoff", args->tradeoff, "0 comfort only .. 1 energy only")->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", args->seed, "seed of every random choice");
   cmd->add_option("--zones", args->zones, "zones side by side, each with its own controller")->check(CLI::Range(1, 1024));

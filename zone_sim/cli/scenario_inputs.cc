@@ -17,11 +17,15 @@ Result<ScenarioInputs> LoadScenario(const ScenarioArgs& args) {
   if (!spec.ok()) return spec.status();
   auto epw = weather::ReadEpw(args.weather);
   if (!epw.ok()) return epw.status();
-  control::ControllerConfig controller;
-  if (!args.controller_config.empty()) {
-    if (Status s = control::LoadControllerConfig(args.controller_config, controller); !s.ok()) return s;
+  ScenarioInputs inputs{std::move(spec).value(), weather::WeatherSeries(std::move(epw).value()), args.controller_config};
+  if (auto c = inputs.Controller(control::ControllerVariant::kNfq); !c.ok()) {
+    if (auto paper = inputs.Controller(control::ControllerVariant::kNfqPaper); !paper.ok()) return c.status();
   }
-  return ScenarioInputs{std::move(spec).value(), weather::WeatherSeries(std::move(epw).value()), std::move(controller)};
+  return inputs;
+}
+
+Result<control::ControllerConfig> ScenarioInputs::Controller(control::ControllerVariant variant) const {
+  return control::ControllerConfigFor(variant, controller_config);
 }
 
 }  // namespace plugtherm::sim_cli

@@ -19,10 +19,13 @@ struct ScenarioArgs {
 struct ScenarioInputs {
   building::BuildingSpec building;
   weather::WeatherSeries weather;
-  control::ControllerConfig controller;
+  std::string controller_config;  // the --controller-config file, empty for none
+  // The variant's settings with the file's keys on top (control::ControllerConfigFor).
+  Result<control::ControllerConfig> Controller(control::ControllerVariant variant) const;
 };
 
 void AddScenarioOptions(CLI::App& cmd, ScenarioArgs& args);
+// Also checks that the controller file loads for the product's controller.
 Result<ScenarioInputs> LoadScenario(const ScenarioArgs& args);
 
 }  // namespace plugtherm::sim_cli

@@ -26,7 +26,9 @@ int RunTable1Command(const Table1Args& a) {
   o.weather = &inputs->weather;
   o.out_dir = a.out;
   o.seed = a.seed;
-  o.controller = inputs->controller;
+  auto paper = inputs->Controller(control::ControllerVariant::kNfqPaper);
+  if (!paper.ok()) return Fail(paper.status());
+  o.controller = *paper;
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };

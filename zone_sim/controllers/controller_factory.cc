@@ -13,7 +13,11 @@ Result<ControllerSpec> ParseControllerSpec(const std::string& text) {
   ControllerSpec s;
   s.text = text;
   if (text == "schedule") { s.kind = ControllerSpec::Kind::kSchedule; return s; }
-  if (text == "nfq") { s.kind = ControllerSpec::Kind::kNfq; return s; }
+  if (text == "nfq" || text == "nfq-paper") {
+    s.kind = ControllerSpec::Kind::kNfq;
+    s.variant = *control::ParseControllerVariant(text);
+    return s;
+  }
   if (text == "oracle") { s.kind = ControllerSpec::Kind::kOracle; return s; }
   if (text.rfind("rbc:", 0) == 0) {
     const std::string v = text.substr(4);
@@ -26,7 +30,7 @@ Result<ControllerSpec> ParseControllerSpec(const std::string& text) {
     }
     return Status::InvalidArgument(fmt::format("controller '{}': the set-point must be a number of C in 10..35", text));
   }
-  return Status::InvalidArgument(fmt::format("unknown controller '{}' (use rbc:C, schedule, nfq or oracle)", text));
+  return Status::InvalidArgument(fmt::format("unknown controller '{}' (use rbc:C, schedule, nfq, nfq-paper or oracle)", text));
 }
 
 Result<std::unique_ptr<ZoneController>> MakeController(const ControllerSpec& spec, const control::ControllerConfig& config,

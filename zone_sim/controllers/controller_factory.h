@@ -1,5 +1,6 @@
 // Controllers by name, as the command line gives them: "rbc:C" (fixed set-point C during
-// occupancy), "schedule" (heat to 21 C, cool to 25 C, off when unoccupied), "nfq", "oracle".
+// occupancy), "schedule" (heat to 21 C, cool to 25 C, off when unoccupied), "nfq" (the product's
+// learning controller), "nfq-paper" (the paper's, as published), "oracle".
 #pragma once
 
 #include <memory>
@@ -13,12 +14,15 @@ namespace plugtherm::controllers {
 struct ControllerSpec {
   enum class Kind { kFixed, kSchedule, kNfq, kOracle } kind = Kind::kFixed;
   double setpoint_c = 22;
+  // kNfq: which learning controller. The others run with the nfq settings (the oracle uses its
+  // bounds, comfort and trade-off).
+  control::ControllerVariant variant = control::ControllerVariant::kNfq;
   std::string text;
 };
 
 Result<ControllerSpec> ParseControllerSpec(const std::string& text);
 
-// book_path is used by the NFQ controller only.
+// book_path is used by the NFQ controller only; `config` must be that of spec.variant.
 Result<std::unique_ptr<ZoneController>> MakeController(const ControllerSpec& spec, const control::ControllerConfig& config,
                                                        const std::string& zone_id, const std::string& book_path);
 

@@ -42,6 +42,7 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
   std::vector<std::string> trainer_args{o.bin_dir + "/plugtherm-trainer", "--domain", domain, "--state-dir",
                                         o.state_dir + "/trainer", "--exit-with-parent"};
   if (!o.controller_config_file.empty()) trainer_args.insert(trainer_args.end(), {"--controller-config", o.controller_config_file});
+  if (!agents.empty()) trainer_args.insert(trainer_args.end(), {"--controller", control::ToString(agents.front().config.variant)});
   link->trainer_ = std::make_unique<ChildProcess>("plugtherm-trainer", trainer_args, o.state_dir + "/trainer.log");
   if (Status s = link->trainer_->Start(); !s.ok()) return s;
   for (const AgentLaunch& a : agents) {
@@ -50,7 +51,8 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
                                         fmt::format("{}", o.remote_timeout_s), "--tradeoff", fmt::format("{}", a.config.tradeoff),
                                         "--seed", std::to_string(a.config.seed), "--occupied-from",
                                         std::to_string(a.config.occupied_from_hour), "--occupied-until",
-                                        std::to_string(a.config.occupied_until_hour), "--lockstep", "--exit-with-parent"};
+                                        std::to_string(a.config.occupied_until_hour), "--lockstep", "--exit-with-parent",
+                                        "--controller", control::ToString(a.config.variant)};
     if (!o.controller_config_file.empty()) agent_args.insert(agent_args.end(), {"--config", o.controller_config_file});
     auto child = std::make_unique<ChildProcess>("plugtherm-edge " + a.zone_id, agent_args, o.state_dir + "/" + a.zone_id + ".log");
     if (Status s = child->Start(); !s.ok()) return s;

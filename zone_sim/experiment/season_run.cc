@@ -181,8 +181,8 @@ Result<RunResult> RunSeason(const RunOptions& o) {
         ctx.step = static_cast<int64_t>(s);
         ctx.now = now;
         ctx.occupied = occupied;
-        ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(),
-                           std::numeric_limits<double>::quiet_NaN(), z.last_energy};
+        const double radiant = config.radiant_sensor ? z.zone.mean_radiant_c() : std::numeric_limits<double>::quiet_NaN();
+        ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy};
         ctx.zone = &z.zone;
         ctx.drivers = &drivers;
         ctx.people = &z.people;

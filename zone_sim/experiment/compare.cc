@@ -1,0 +1,221 @@
+#include "zone_sim/experiment/compare.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <mutex>
+
+#include "zone_sim/experiment/parallel.h"
+
+namespace plugtherm::experiment {
+namespace {
+
+constexpr double kFixedFrom = 20, kFixedTo = 27;
+
+// One season run. Fixed set-points and the schedule do not depend on the trade-off: run once
+// per season and seed (tradeoff_index -1) and scored at every trade-off.
+struct Job {
+  Season season;
+  size_t seed_index;
+  int tradeoff_index;  // into CompareOptions::tradeoffs, or -1
+  std::string controller;
+  RunResult result;
+  Status status;
+};
+
+std::vector<Job> PlanJobs(const CompareOptions& o) {
+  std::vector<Job> jobs;
+  std::vector<std::string> slow = o.learning;  // the slow runs first
+  slow.emplace_back("oracle");
+  for (const std::string& c : slow)
+    for (Season s : o.seasons)
+      for (size_t k = 0; k < o.seeds.size(); ++k)
+        for (size_t t = 0; t < o.tradeoffs.size(); ++t) jobs.push_back({s, k, static_cast<int>(t), c, {}, {}});
+  for (Season s : o.seasons)
+    for (size_t k = 0; k < o.seeds.size(); ++k) {
+      jobs.push_back({s, k, -1, "schedule", {}, {}});
+      for (double c = kFixedFrom; c <= kFixedTo; c += 1) jobs.push_back({s, k, -1, fmt::format("rbc:{:g}", c), {}, {}});
+    }
+  return jobs;
+}
+
+Status RunJob(const CompareOptions& o, Job& j) {
+  auto spec = controllers::ParseControllerSpec(j.controller);
+  if (!spec.ok()) return spec.status();
+  RunOptions r;
+  r.building = o.building;
+  r.weather = o.weather;
+  r.season = j.season;
+  r.days = o.days;
+  r.seed = o.seeds[j.seed_index];
+  r.controller = *spec;
+  r.config = j.controller == "nfq-paper" ? o.paper : o.nfq;
+  r.config.tradeoff = j.tradeoff_index >= 0 ? o.tradeoffs[static_cast<size_t>(j.tradeoff_index)] : 0.5;
+  r.config.seed = r.seed;
+  r.record_trajectory = true;
+  auto result = RunSeason(r);
+  if (!result.ok()) return result.status();
+  j.result = std::move(result).value();
+  return Status::Ok();
+}
+
+Spread MakeSpread(std::vector<double> values) {
+  Spread s;
+  s.values = std::move(values);
+  if (s.values.empty()) return s;
+  double sum = 0;
+  for (double v : s.values) sum += v;
+  s.mean = sum / static_cast<double>(s.values.size());
+  s.min = *std::min_element(s.values.begin(), s.values.end());
+  s.max = *std::max_element(s.values.begin(), s.values.end());
+  return s;
+}
+
+// The runs of one season, looked up by controller, seed and trade-off.
+class SeasonRuns {
+ public:
+  SeasonRuns(const std::vector<Job>& jobs, Season s) {
+    for (const Job& j : jobs)
+      if (j.season == s) runs_.push_back(&j);
+  }
+  const RunResult& Get(const std::string& controller, size_t seed, int tradeoff) const {
+    for (const Job* j : runs_)
+      if (j->controller == controller && j->seed_index == seed && (j->tradeoff_index == tradeoff || j->tradeoff_index < 0))
+        return j->result;
+    return empty_;
+  }
+
+ private:
+  std::vector<const Job*> runs_;
+  RunResult empty_;
+};
+
+struct SeedNorms {
+  Normaliser season, first_days;
+};
+
+SeedNorms NormsOf(const SeasonRuns& runs, size_t seed, int first_days) {
+  SeedNorms n{{0, 0}, {0, 0}};
+  int count = 0;
+  for (double c = kFixedFrom; c <= kFixedTo; c += 1, ++count) {
+    const RunResult& r = runs.Get(fmt::format("rbc:{:g}", c), seed, -1);
+    n.season.energy_kwh += r.total.energy_kwh;
+    n.season.abs_pmv += r.total.mean_abs_pmv;
+    const Window w = FirstDays(r, first_days);
+    n.first_days.energy_kwh += w.energy_kwh;
+    n.first_days.abs_pmv += w.mean_abs_pmv;
+  }
+  for (Normaliser* x : {&n.season, &n.first_days}) {
+    x->energy_kwh /= count;
+    x->abs_pmv /= count;
+  }
+  return n;
+}
+
+ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std::vector<SeedNorms>& norms,
+                      const std::string& controller, int t) {
+  const double tr = o.tradeoffs[static_cast<size_t>(t)];
+  std::vector<double> j, fj, e, p, over, changes, reversals, retrains;
+  for (size_t k = 0; k < o.seeds.size(); ++k) {
+    const RunResult& r = runs.Get(controller, k, t);
+    j.push_back(Objective(tr, r.total.energy_kwh, r.total.mean_abs_pmv, norms[k].season));
+    const Window w = FirstDays(r, o.first_days);
+    fj.push_back(Objective(tr, w.energy_kwh, w.mean_abs_pmv, norms[k].first_days));
+    e.push_back(r.total.energy_kwh);
+    p.push_back(r.total.mean_abs_pmv);
+    over.push_back(r.total.frac_abs_pmv_gt_0_75);
+    const SetpointMoves m = CountMoves(r);
+    changes.push_back(m.changes_per_day);
+    reversals.push_back(m.reversals_per_day);
+    retrains.push_back(static_cast<double>(r.total.retrains));
+  }
+  ControllerRow row;
+  row.controller = controller;
+  row.j = MakeSpread(j);
+  row.first_days_j = MakeSpread(fj);
+  row.energy_kwh = MakeSpread(e);
+  row.mean_abs_pmv = MakeSpread(p);
+  row.share_over_075 = MakeSpread(over);
+  row.changes_per_day = MakeSpread(changes);
+  row.reversals_per_day = MakeSpread(reversals);
+  row.retrains = MakeSpread(retrains);
+  row.admissible = row.share_over_075.mean <= kAdmissibleShareOver075;
+  double e_rbc = 0, p_rbc = 0;
+  for (const SeedNorms& n : norms) {
+    e_rbc += n.season.energy_kwh / static_cast<double>(norms.size());
+    p_rbc += n.season.abs_pmv / static_cast<double>(norms.size());
+  }
+  row.energy_savings_pct = 100.0 * (1.0 - row.energy_kwh.mean / e_rbc);
+  row.comfort_savings_pct = 100.0 * (1.0 - row.mean_abs_pmv.mean / p_rbc);
+  return row;
+}
+
+CompareCell MakeCell(const CompareOptions& o, const std::vector<Job>& jobs, Season s, int t) {
+  const SeasonRuns runs(jobs, s);
+  std::vector<SeedNorms> norms;
+  for (size_t k = 0; k < o.seeds.size(); ++k) norms.push_back(NormsOf(runs, k, o.first_days));
+  CompareCell cell;
+  cell.season = s;
+  cell.tradeoff = o.tradeoffs[static_cast<size_t>(t)];
+  std::vector<std::string> names;
+  for (double c = kFixedFrom; c <= kFixedTo; c += 1) names.push_back(fmt::format("rbc:{:g}", c));
+  names.emplace_back("schedule");
+  names.emplace_back("oracle");
+  for (const std::string& c : o.learning) names.push_back(c);
+  for (const std::string& n : names) cell.rows.push_back(MakeRow(o, runs, norms, n, t));
+  cell.best_fixed_j = std::numeric_limits<double>::infinity();
+  for (const ControllerRow& r : cell.rows) {
+    if (r.controller.rfind("rbc:", 0) == 0 && r.admissible && r.j.mean < cell.best_fixed_j) {
+      cell.best_fixed_j = r.j.mean;
+      cell.best_fixed = r.controller;
+    }
+  }
+  if (cell.best_fixed.empty()) cell.best_fixed_j = NAN;
+  cell.schedule_j = cell.Find("schedule")->j.mean;
+  cell.oracle_j = cell.Find("oracle")->j.mean;
+  for (ControllerRow& r : cell.rows) {
+    const double gain = 1.0 - cell.oracle_j;
+    r.oracle_share = std::fabs(gain) > 1e-12 ? (1.0 - r.j.mean) / gain : 0.0;
+  }
+  return cell;
+}
+
+}  // namespace
+
+const ControllerRow* CompareCell::Find(const std::string& controller) const {
+  for (const ControllerRow& r : rows)
+    if (r.controller == controller) return &r;
+  return nullptr;
+}
+
+Result<CompareResult> RunCompare(const CompareOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  if (o.building == nullptr || o.weather == nullptr) return Status::InvalidArgument("compare: building and weather are required");
+  if (o.seeds.empty() || o.seasons.empty() || o.tradeoffs.empty())
+    return Status::InvalidArgument("compare: at least one season, seed and trade-off");
+  std::vector<Job> jobs = PlanJobs(o);
+  std::mutex report;
+  size_t done = 0;
+  ParallelFor(jobs.size(), o.threads, [&](size_t i) {
+    Job& j = jobs[i];
+    j.status = RunJob(o, j);
+    std::lock_guard<std::mutex> lock(report);
+    ++done;
+    if (o.progress) {
+      const std::string tr = j.tradeoff_index >= 0 ? fmt::format(" tr={:g}", o.tradeoffs[static_cast<size_t>(j.tradeoff_index)]) : "";
+      o.progress(fmt::format("compare: {}/{} {} {}{} seed {} ({:.1f} s)", done, jobs.size(), ToString(j.season), j.controller, tr,
+                             o.seeds[j.seed_index], j.result.wall_seconds));
+    }
+  });
+  for (const Job& j : jobs)
+    if (!j.status.ok()) return j.status;
+  CompareResult result;
+  result.seeds = o.seeds;
+  for (Season s : o.seasons)
+    for (size_t t = 0; t < o.tradeoffs.size(); ++t) result.cells.push_back(MakeCell(o, jobs, s, static_cast<int>(t)));
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace plugtherm::experiment

@@ -1,0 +1,65 @@
+// Every controller side by side on one house, over several seeds and whole seasons: the fixed
+// set-points 20..27 C, the scheduled thermostat, the oracle and both learning controllers at
+// tr = 0, 0.5 and 1, ranked by the objective J (objective.h). What a researcher needs to tell
+// whether the learning thermostat earns its place: J against the best admissible fixed
+// set-point chosen in hindsight and against the schedule, the oracle's share of the gain,
+// |PMV| > 0.75, set-point changes and reversals per day, and the first week alone.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/control/controller_config.h"
+#include "zone_sim/experiment/objective.h"
+#include "zone_sim/experiment/season_run.h"
+
+namespace plugtherm::experiment {
+
+struct CompareOptions {
+  const building::BuildingSpec* building = nullptr;
+  const weather::WeatherSeries* weather = nullptr;
+  std::vector<Season> seasons = {Season::kWinter, Season::kSummer};
+  std::vector<uint64_t> seeds = {1, 2, 3};
+  std::vector<double> tradeoffs = {0.0, 0.5, 1.0};
+  std::vector<std::string> learning = {"nfq-paper", "nfq"};  // the learning controllers to run
+  control::ControllerConfig nfq;    // settings of `nfq` (tradeoff and seed are set per run)
+  control::ControllerConfig paper;  // settings of `nfq-paper`
+  int days = 0;                     // 0: whole seasons
+  int first_days = 7;               // the "first week" window
+  int threads = 2;
+  std::function<void(const std::string&)> progress;
+};
+
+// One quantity over the seeds.
+struct Spread {
+  std::vector<double> values;  // per seed, in CompareOptions::seeds order
+  double mean = 0, min = 0, max = 0;
+};
+
+struct ControllerRow {
+  std::string controller;  // rbc:C, schedule, oracle, nfq, nfq-paper
+  Spread j, first_days_j, energy_kwh, mean_abs_pmv, share_over_075, changes_per_day, reversals_per_day, retrains;
+  double energy_savings_pct = 0, comfort_savings_pct = 0;  // of the means, against the RBC mean
+  double oracle_share = 0;                                  // (1 - J) / (1 - J_oracle), of the means
+  bool admissible = false;  // mean share of |PMV| > 0.75 at most 5 %
+};
+
+struct CompareCell {
+  Season season = Season::kWinter;
+  double tradeoff = 0;
+  std::vector<ControllerRow> rows;
+  std::string best_fixed;  // the admissible fixed set-point with the lowest mean J ("" if none)
+  double best_fixed_j = 0, schedule_j = 0, oracle_j = 0;
+  const ControllerRow* Find(const std::string& controller) const;
+};
+
+struct CompareResult {
+  std::vector<CompareCell> cells;  // season-major, then tradeoff
+  std::vector<uint64_t> seeds;
+  double wall_seconds = 0;
+};
+
+Result<CompareResult> RunCompare(const CompareOptions& options);
+
+}  // namespace plugtherm::experiment

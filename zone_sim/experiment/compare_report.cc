@@ -1,0 +1,73 @@
+#include "zone_sim/experiment/compare_report.h"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace plugtherm::experiment {
+namespace {
+
+// JSON never holds NaN or inf: a missing value is null.
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json ToJson(const Spread& s) {
+  nlohmann::json values = nlohmann::json::array();
+  for (double v : s.values) values.push_back(Number(v));
+  return {{"mean", Number(s.mean)}, {"min", Number(s.min)}, {"max", Number(s.max)}, {"per_seed", values}};
+}
+
+nlohmann::json ToJson(const ControllerRow& r) {
+  return {{"controller", r.controller},
+          {"j", ToJson(r.j)},
+          {"first_week_j", ToJson(r.first_days_j)},
+          {"energy_kwh", ToJson(r.energy_kwh)},
+          {"mean_abs_pmv", ToJson(r.mean_abs_pmv)},
+          {"share_abs_pmv_gt_0_75", ToJson(r.share_over_075)},
+          {"setpoint_changes_per_day", ToJson(r.changes_per_day)},
+          {"setpoint_reversals_per_day", ToJson(r.reversals_per_day)},
+          {"retrains", ToJson(r.retrains)},
+          {"energy_savings_pct", Number(r.energy_savings_pct)},
+          {"comfort_savings_pct", Number(r.comfort_savings_pct)},
+          {"oracle_share", Number(r.oracle_share)},
+          {"admissible", r.admissible}};
+}
+
+}  // namespace
+
+nlohmann::json CompareToJson(const CompareResult& r) {
+  nlohmann::json cells = nlohmann::json::array();
+  for (const CompareCell& c : r.cells) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const ControllerRow& row : c.rows) rows.push_back(ToJson(row));
+    const ControllerRow* nfq = c.Find("nfq");
+    cells.push_back({{"season", ToString(c.season)},
+                     {"tradeoff", c.tradeoff},
+                     {"best_fixed", c.best_fixed},
+                     {"best_fixed_j", Number(c.best_fixed_j)},
+                     {"schedule_j", Number(c.schedule_j)},
+                     {"oracle_j", Number(c.oracle_j)},
+                     {"nfq_j_over_best_fixed", Number(nfq ? nfq->j.mean / c.best_fixed_j : NAN)},
+                     {"controllers", rows}});
+  }
+  return {{"seeds", r.seeds}, {"wall_seconds", r.wall_seconds}, {"cells", cells}};
+}
+
+std::string CompareToMarkdown(const CompareResult& r) {
+  std::string out = fmt::format("Seeds {}; J = tr E/E_rbc + (1-tr) P/P_rbc (lower is better); mean (min..max) over seeds.\n",
+                                fmt::join(r.seeds, ", "));
+  for (const CompareCell& c : r.cells) {
+    out += fmt::format("\n### {} tr={:g}: best admissible fixed {} J {:.3f}, schedule {:.3f}, oracle {:.3f}\n\n",
+                       ToString(c.season), c.tradeoff, c.best_fixed.empty() ? "none" : c.best_fixed, c.best_fixed_j,
+                       c.schedule_j, c.oracle_j);
+    out += "| controller | J | J / best fixed | first week J | energy kWh | mean abs PMV | abs PMV > 0.75 | changes/day | reversals/day | oracle share |\n";
+    out += "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const ControllerRow& row : c.rows) {
+      out += fmt::format("| {} | {:.3f} ({:.3f}..{:.3f}) | {:.3f} | {:.3f} | {:.1f} | {:.3f} | {:.1f} % | {:.1f} | {:.1f} | {:.0f} % |\n",
+                         row.controller, row.j.mean, row.j.min, row.j.max, row.j.mean / c.best_fixed_j,
+                         row.first_days_j.mean, row.energy_kwh.mean, row.mean_abs_pmv.mean, 100 * row.share_over_075.mean,
+                         row.changes_per_day.mean, row.reversals_per_day.mean, 100 * row.oracle_share);
+    }
+  }
+  return out;
+}
+
+}  // namespace plugtherm::experiment

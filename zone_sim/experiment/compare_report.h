@@ -1,0 +1,14 @@
+// A comparison's results as JSON (every seed's value, seeds recorded) and as Markdown.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "zone_sim/experiment/compare.h"
+
+namespace plugtherm::experiment {
+
+nlohmann::json CompareToJson(const CompareResult& r);
+std::string CompareToMarkdown(const CompareResult& r);
+
+}  // namespace plugtherm::experiment
