@@ -13,6 +13,7 @@ add_library(plugtherm_core STATIC
   control/retrainer.cc
   control/controller_config.cc
   control/controller_config_keys.cc
+  control/learning_digest.cc
   storage/transitions_book.cc
   storage/model_registry.cc
 )

@@ -13,6 +13,7 @@ add_executable(plugtherm-unit-tests
   ../core/control/rules_test.cc
   ../core/control/decision_cycle_test.cc
   ../core/control/controller_config_keys_test.cc
+  ../core/control/learning_digest_test.cc
   ../core/storage/transitions_book_test.cc
   ../core/util/clock_test.cc
   learning/controller_learns_test.cc
