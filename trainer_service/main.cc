@@ -23,15 +23,13 @@ int main(int argc, char** argv) {
   app.add_flag("--exit-with-parent", config.exit_with_parent, "stop when the parent process is gone (plugtherm-sim uses it)");
   std::string controller_config;
   app.add_option("--controller-config", controller_config,
-                 "TOML of controller keys; the NFQ settings must match the agents' (plugtherm-sim passes the same file)");
+                 "TOML of controller keys (network and NFQ); they must match the agents' (plugtherm-sim passes the same file)");
   CLI11_PARSE(app, argc, argv);
   if (!controller_config.empty()) {
-    plugtherm::control::ControllerConfig cc;
-    if (auto s = plugtherm::control::LoadControllerConfig(controller_config, cc); !s.ok()) {
+    if (auto s = plugtherm::control::LoadControllerConfig(controller_config, config.controller); !s.ok()) {
       fmt::print(stderr, "plugtherm-trainer: {}\n", s.ToString());
       return 2;
     }
-    config.nfq = cc.nfq;
   }
   auto service = plugtherm::trainer::TrainerService::Create(config);
   if (!service.ok()) {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 #include <fmt/format.h>
 
+#include "core/control/learning_digest.h"
 #include "core/control/retrainer.h"
 #include "core/dds/conversions.h"
 #include "core/storage/state_dir.h"
@@ -14,8 +15,12 @@ namespace {
 void Log(const std::string& line) { fmt::print(stderr, "plugtherm-trainer: {}\n", line); }
 }  // namespace
 
+TrainerService::TrainerService(TrainerConfig config)
+    : config_(std::move(config)), digest_(control::LearningConfigDigest(config_.controller)) {}
+
 Result<std::unique_ptr<TrainerService>> TrainerService::Create(const TrainerConfig& config) {
   if (config.workers < 1 || config.workers > 64) return Status::InvalidArgument("trainer: workers outside 1..64");
+  if (Status s = control::ValidateControllerConfig(config.controller); !s.ok()) return Status::InvalidArgument("trainer: " + s.message());
   std::unique_ptr<TrainerService> t(new TrainerService(config));
   if (Status s = t->Start(); !s.ok()) return s;
   return t;
@@ -42,8 +47,10 @@ Status TrainerService::Start() {
   auto rq = node_->MakeReader<msg::TrainRequest, msg::TrainRequestPubSubType>(dds::kTrainRequestTopic, dds::QosPreset::kRequest);
   auto md = node_->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
   auto wm = node_->MakeWriter<msg::BookWatermark, msg::BookWatermarkPubSubType>(dds::kBookWatermarkTopic, dds::QosPreset::kLatched);
-  for (const Status& s : {ts.status(), rq.status(), md.status(), wm.status()})
+  auto rf = node_->MakeWriter<msg::TrainRefusal, msg::TrainRefusalPubSubType>(dds::kTrainRefusalTopic, dds::QosPreset::kRequest);
+  for (const Status& s : {ts.status(), rq.status(), md.status(), wm.status(), rf.status()})
     if (!s.ok()) return s;
+  refusals_ = *rf;
   transitions_ = *ts;
   requests_ = *rq;
   models_ = *md;
@@ -68,6 +75,7 @@ Status TrainerService::Start() {
     }
   }
   if (!zones->empty()) Log(fmt::format("resumed with {} zones in the book", zones->size()));
+  Log(fmt::format("serving learning configuration digest {:016x}", digest_));
   for (int i = 0; i < config_.workers; ++i) workers_.emplace_back([this] { Worker(); });
   return Status::Ok();
 }
@@ -109,7 +117,25 @@ void TrainerService::StoreTransitions() {
 
 void TrainerService::CollectRequests() {
   msg::TrainRequest r;
-  while (requests_->Take(r)) waiting_[r.zone_id()] = r;
+  while (requests_->Take(r))
+    if (!Refuse(r)) waiting_[r.zone_id()] = r;
+}
+
+// A request from an agent with other learning settings: serving it would hand the agent weights
+// that its own fallback would not have computed (or that it cannot decode), so say no, loudly,
+// and tell the agent at once rather than let it wait out its timeout.
+bool TrainerService::Refuse(const msg::TrainRequest& r) {
+  if (r.config_digest() == digest_) return false;
+  Log(fmt::format("request {} of zone {} refused: its learning configuration digest {:016x} is not the trainer's {:016x} "
+                  "(start both with the same --controller-config)",
+                  r.request_id(), r.zone_id(), r.config_digest(), digest_));
+  msg::TrainRefusal refusal;
+  refusal.zone_id(r.zone_id());
+  refusal.request_id(r.request_id());
+  refusal.agent_digest(r.config_digest());
+  refusal.trainer_digest(digest_);
+  if (Status s = refusals_->Write(refusal); !s.ok()) Log("refusal not sent: " + s.message());
+  return true;
 }
 
 void TrainerService::DispatchReady() {
@@ -160,7 +186,7 @@ void TrainerService::Worker() {
 }
 
 void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook& book) {
-  auto base = learning::DecodeQModel(m.base_model(), config_.network);
+  auto base = learning::DecodeQModel(m.base_model(), config_.controller.network);
   if (!base.ok()) {
     Log(fmt::format("request {} of zone {} refused: {}", m.request_id(), m.zone_id(), base.status().message()));
     return;
@@ -178,7 +204,7 @@ void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook&
   request.init_seed = m.init_seed();
   request.base_version = m.base_version();
   request.base_model = std::move(base).value();
-  auto model = control::RetrainNfq(config_.nfq, request, *transitions);
+  auto model = control::RetrainNfq(config_.controller.nfq, request, *transitions);
   if (!model.ok()) {
     Log(fmt::format("retrain of zone {} failed: {}", m.zone_id(), model.status().message()));
     return;

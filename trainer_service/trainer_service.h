@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/control/controller_config.h"
 #include "core/dds/dds_node.h"
 #include "core/dds/topics.h"
 #include "core/learning/nfq_trainer.h"
@@ -30,8 +31,9 @@ struct TrainerConfig {
   std::string state_dir = ".";
   int workers = 2;
   bool exit_with_parent = false;  // stop when the process that started us is gone (co-simulation)
-  learning::NfqConfig nfq;
-  learning::MlpShape network;
+  // The agents' learning settings: network shape and NFQ (--controller-config, the edge's
+  // loader). Requests whose LearningConfigDigest differs are refused.
+  control::ControllerConfig controller;
 };
 
 class TrainerService {
@@ -41,16 +43,18 @@ class TrainerService {
   void Run(const std::atomic<bool>& stop);
 
  private:
-  explicit TrainerService(TrainerConfig config) : config_(std::move(config)) {}
+  explicit TrainerService(TrainerConfig config);
   Status Start();
   void StoreTransitions();
   void CollectRequests();
+  bool Refuse(const msg::TrainRequest& request);
   void DispatchReady();
   void PublishWatermark(const std::string& zone);
   void Worker();
   void Train(const msg::TrainRequest& request, storage::TransitionsBook& book);
 
   TrainerConfig config_;
+  uint64_t digest_ = 0;  // LearningConfigDigest(config_.controller)
   std::unique_ptr<storage::TransitionsBook> book_;
   std::unique_ptr<storage::ModelRegistry> registry_;
   std::mutex registry_mutex_;
@@ -58,6 +62,7 @@ class TrainerService {
   std::optional<dds::Reader<msg::Transition>> transitions_;
   std::optional<dds::Reader<msg::TrainRequest>> requests_;
   std::optional<dds::Writer<msg::ModelUpdate>> models_;
+  std::optional<dds::Writer<msg::TrainRefusal>> refusals_;
   std::optional<dds::Writer<msg::BookWatermark>> watermarks_;
   std::map<std::string, int64_t> contiguous_;      // per zone, main thread only
   std::map<std::string, msg::TrainRequest> waiting_;  // latest request per zone not yet runnable

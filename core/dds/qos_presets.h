@@ -12,7 +12,7 @@ enum class QosPreset {
   kLatestState,   // ZoneState: reliable, volatile, keep last 1 per zone
   kCommand,       // Setpoint: reliable, volatile, keep last 1 (a stale command must not replay)
   kTrainingData,  // Transition: reliable, volatile, keep all (bounded per zone)
-  kRequest,       // TrainRequest: reliable, volatile, keep last 1 per zone
+  kRequest,       // TrainRequest, TrainRefusal: reliable, volatile, keep last 1 per zone
   kLatched,       // ModelUpdate, AgentStatus, BookWatermark: reliable, transient local, keep last 1
 };
 
