@@ -43,7 +43,7 @@ nlohmann::json ToJson(const msg::Transition& m) {
 nlohmann::json ToJson(const msg::TrainRequest& m) {
   return {{"zone_id", m.zone_id()},   {"request_id", m.request_id()}, {"up_to_seq", m.up_to_seq()},
           {"tradeoff", m.tradeoff()}, {"init_seed", m.init_seed()},   {"base_version", m.base_version()},
-          {"base_model_bytes", m.base_model().size()}};
+          {"base_model_bytes", m.base_model().size()}, {"config_digest", m.config_digest()}};
 }
 
 nlohmann::json ToJson(const msg::ModelUpdate& m) {
@@ -74,7 +74,10 @@ nlohmann::json ToJson(const msg::AgentStatus& m) {
           {"rejected_readings", m.rejected_readings()},
           {"book_seq", m.book_seq()},
           {"retrains", m.retrains()},
-          {"terminal_events", m.terminal_events()}};
+          {"terminal_events", m.terminal_events()},
+          {"remote_answered", m.remote_answered()},
+          {"remote_refused", m.remote_refused()},
+          {"remote_fallbacks", m.remote_fallbacks()}};
 }
 
 nlohmann::json ToJson(const msg::BookWatermark& m) {

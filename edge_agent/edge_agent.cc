@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 
+#include "core/control/learning_digest.h"
 #include "core/dds/conversions.h"
 #include "core/storage/state_dir.h"
 #include "core/learning/q_model_codec.h"
@@ -30,14 +31,49 @@ void Log(const AgentConfig& c, const std::string& line) { fmt::print(stderr, "pl
 
 }  // namespace
 
-// Asks the trainer service and waits for the answer; on timeout the embedded trainer retrains
-// instead. Both compute the same function of the request, so the result does not depend on
-// which one answered.
+// Asks the trainer service and waits for the answer; when the trainer refuses or does not answer
+// in time, the embedded trainer retrains instead. Both compute the same function of the
+// request, so the result does not depend on which one answered.
 class EdgeAgent::RemoteRetrainer final : public control::Retrainer {
  public:
   explicit RemoteRetrainer(EdgeAgent& agent) : agent_(agent), fallback_(agent.config_.controller.nfq) {}
 
   Result<learning::QModel> Retrain(const control::RetrainRequest& r, const std::vector<control::Transition>& ts) override {
+    if (auto answer = Ask(r)) {
+      ++agent_.remote_answered_;
+      agent_.trainer_reachable_ = true;
+      return std::move(*answer);
+    }
+    ++agent_.remote_fallbacks_;
+    return fallback_.Retrain(r, ts);
+  }
+
+ private:
+  // The trainer's model for `r`; nothing when it was not sent, was refused or timed out.
+  std::optional<learning::QModel> Ask(const control::RetrainRequest& r) {
+    if (Status s = agent_.requests_->Write(ToMessage(r)); !s.ok()) {
+      Log(agent_.config_, "train request not sent: " + s.message());
+      return std::nullopt;
+    }
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::milliseconds(static_cast<int64_t>(agent_.config_.remote_timeout_s * 1000));
+    while (std::chrono::steady_clock::now() < deadline) {
+      agent_.models_->Wait(std::chrono::milliseconds(20));
+      if (auto answer = agent_.TakeAnswer(r.request_id)) return answer;
+      if (agent_.TakeRefusal(r.request_id)) {
+        ++agent_.remote_refused_;
+        return std::nullopt;
+      }
+      // The trainer serves a request only once its book holds every transition it names, so
+      // the resends its watermarks ask for must go out while we wait.
+      agent_.DrainWatermarks();
+    }
+    if (agent_.trainer_reachable_) Log(agent_.config_, "trainer did not answer in time; training locally");
+    agent_.trainer_reachable_ = false;
+    return std::nullopt;
+  }
+
+  msg::TrainRequest ToMessage(const control::RetrainRequest& r) const {
     msg::TrainRequest m;
     m.zone_id(r.zone_id);
     m.request_id(r.request_id);
@@ -46,26 +82,10 @@ class EdgeAgent::RemoteRetrainer final : public control::Retrainer {
     m.init_seed(r.init_seed);
     m.base_version(r.base_version);
     m.base_model(learning::EncodeQModel(r.base_model));
-    if (Status s = agent_.requests_->Write(m); s.ok()) {
-      const auto deadline = std::chrono::steady_clock::now() +
-                            std::chrono::milliseconds(static_cast<int64_t>(agent_.config_.remote_timeout_s * 1000));
-      while (std::chrono::steady_clock::now() < deadline) {
-        agent_.models_->Wait(std::chrono::milliseconds(20));
-        std::optional<learning::QModel> answer;
-        agent_.DrainModelUpdates(r.request_id, &answer);
-        if (answer) {
-          agent_.trainer_reachable_ = true;
-          return std::move(*answer);
-        }
-        agent_.DrainWatermarks();
-      }
-    }
-    if (agent_.trainer_reachable_) Log(agent_.config_, "trainer did not answer in time; training locally");
-    agent_.trainer_reachable_ = false;
-    return fallback_.Retrain(r, ts);
+    m.config_digest(agent_.digest_);
+    return m;
   }
 
- private:
   EdgeAgent& agent_;
   control::EmbeddedRetrainer fallback_;
 };
@@ -97,9 +117,12 @@ Status EdgeAgent::Start() {
   auto transitions = node_->MakeWriter<msg::Transition, msg::TransitionPubSubType>(dds::kTransitionTopic, dds::QosPreset::kTrainingData);
   auto requests = node_->MakeWriter<msg::TrainRequest, msg::TrainRequestPubSubType>(dds::kTrainRequestTopic, dds::QosPreset::kRequest);
   auto status = node_->MakeWriter<msg::AgentStatus, msg::AgentStatusPubSubType>(dds::kAgentStatusTopic, dds::QosPreset::kLatched);
+  auto refusals = node_->MakeZoneReader<msg::TrainRefusal, msg::TrainRefusalPubSubType>(dds::kTrainRefusalTopic, dds::QosPreset::kRequest, zone);
   for (const Status& s : {states.status(), models.status(), marks.status(), setpoints.status(), transitions.status(),
-                          requests.status(), status.status()})
+                          requests.status(), status.status(), refusals.status()})
     if (!s.ok()) return s;
+  refusals_ = *refusals;
+  digest_ = control::LearningConfigDigest(config_.controller);
   states_ = *states;
   models_ = *models;
   watermarks_ = *marks;
@@ -139,23 +162,55 @@ void EdgeAgent::PublishTransition(const control::Transition& t) {
   if (Status s = transitions_->Write(dds::ToMessage(t)); !s.ok()) Log(config_, "transition not sent: " + s.message());
 }
 
-void EdgeAgent::DrainModelUpdates(uint64_t awaited_request, std::optional<learning::QModel>* awaited) {
+std::optional<learning::QModel> EdgeAgent::Judge(const msg::ModelUpdate& u) {
+  auto model = AcceptModelUpdate(u, config_.zone_id, cycle_->model_version(), config_.controller.network);
+  if (model.ok()) return std::move(model).value();
+  ++rejected_models_;
+  Log(config_, "rejected " + model.status().message());
+  return std::nullopt;
+}
+
+void EdgeAgent::DrainModelUpdates() {
+  std::deque<msg::ModelUpdate> updates;
+  updates.swap(deferred_models_);
+  msg::ModelUpdate u;
+  while (models_->Take(u))
+    if (u.zone_id() == config_.zone_id) updates.push_back(u);  // else another zone's, on the shared topic
+  for (const msg::ModelUpdate& update : updates)
+    if (auto model = Judge(update)) InstallModel(std::move(*model), update.version(), update.trained_up_to_seq());
+}
+
+std::optional<learning::QModel> EdgeAgent::TakeAnswer(uint64_t request_id) {
   msg::ModelUpdate u;
   while (models_->Take(u)) {
-    if (u.zone_id() != config_.zone_id) continue;  // another zone's model on the shared topic
-    auto model = AcceptModelUpdate(u, config_.zone_id, cycle_->model_version(), config_.controller.network);
-    if (!model.ok()) {
-      ++rejected_models_;
-      Log(config_, "rejected " + model.status().message());
+    if (u.zone_id() != config_.zone_id) continue;
+    if (u.request_id() != request_id) {
+      deferred_models_.push_back(u);
       continue;
     }
-    if (Status s = registry_->Save({config_.zone_id, u.version(), u.trained_up_to_seq(), u.model()}); !s.ok())
-      Log(config_, "registry: " + s.message());
-    if (awaited != nullptr && u.request_id() == awaited_request)
-      *awaited = std::move(model).value();  // the retrain returns it; the cycle installs it
-    else
-      cycle_->SetModel(std::move(model).value(), u.version());
+    if (auto model = Judge(u)) return model;  // the cycle installs it as the retrain's result
   }
+  return std::nullopt;
+}
+
+bool EdgeAgent::TakeRefusal(uint64_t request_id) {
+  msg::TrainRefusal f;
+  bool refused = false;
+  while (refusals_->Take(f)) {
+    if (f.zone_id() != config_.zone_id || f.request_id() != request_id) continue;
+    Log(config_, fmt::format("trainer refused request {}: learning configuration digest {:016x} here, {:016x} there; "
+                             "training locally",
+                             request_id, f.agent_digest(), f.trainer_digest()));
+    refused = true;
+  }
+  return refused;
+}
+
+void EdgeAgent::InstallModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq) {
+  const std::vector<uint8_t> bytes = learning::EncodeQModel(model);
+  cycle_->SetModel(std::move(model), version);
+  if (Status s = registry_->Save({config_.zone_id, version, trained_up_to_seq, bytes}); !s.ok())
+    Log(config_, "registry: " + s.message());
 }
 
 void EdgeAgent::DrainWatermarks() {
@@ -199,6 +254,9 @@ void EdgeAgent::PublishStatus(const msg::ZoneState& state, const control::Decisi
   s.terminal_events(st.terminal_events);
   s.td_squared_sum(st.td_squared_sum);
   s.td_count(st.td_count);
+  s.remote_answered(remote_answered_);
+  s.remote_refused(remote_refused_);
+  s.remote_fallbacks(remote_fallbacks_);
   status_->Write(s);
 }
 
@@ -209,6 +267,9 @@ void EdgeAgent::HandleState(const msg::ZoneState& state) {
   }
   clock_.Set(config_.lockstep ? state.time_s() : LocalNow());
   const control::Decision d = cycle_->Step(dds::ToObservation(state));
+  // The cycle installed its retrain's result itself; saving it is ours. No transition follows a
+  // retrain within a step, so the last one is what the model was trained up to.
+  if (d.retrained) InstallModel(cycle_->model(), cycle_->model_version(), cycle_->transitions().back().seq);
   if (!d.input_status.ok()) Log(config_, "holding: " + d.input_status.message());
   if (!d.storage_status.ok()) Log(config_, "book: " + d.storage_status.message());
   msg::Setpoint sp;
@@ -252,7 +313,7 @@ void EdgeAgent::Run(const std::atomic<bool>& stop) {
       return;
     }
     states_->Wait(std::chrono::milliseconds(50));
-    DrainModelUpdates(0, nullptr);
+    DrainModelUpdates();
     DrainWatermarks();
     msg::ZoneState state;
     while (states_->Take(state)) {
