@@ -57,6 +57,10 @@ set(SIM_DATA ${PROJECT_SOURCE_DIR}/zone_sim/data)
 add_test(NAME integration.lockstep_equality COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=171
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_equality -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
+# A non-default network: the trainer must read it from --controller-config too, or it refuses.
+add_test(NAME integration.lockstep_network COMMAND ${CMAKE_COMMAND}
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=177 -DDAYS=2 "-DCONTROLLER_TOML=hidden_units = [6, 6]"
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_network -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 add_test(NAME integration.trainer_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_trainer_kill 172 trainer)
 add_test(NAME integration.agent_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
@@ -72,7 +76,8 @@ add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc)
 target_link_libraries(plugtherm-edge-tests PRIVATE plugtherm_edge GTest::gtest_main)
 target_compile_definitions(plugtherm-edge-tests PRIVATE PLUGTHERM_EDGE_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.example.toml")
 gtest_discover_tests(plugtherm-edge-tests DISCOVERY_TIMEOUT 60)
-set_tests_properties(integration.lockstep_equality integration.trainer_kill integration.agent_kill PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.trainer_kill integration.agent_kill
+  PROPERTIES RUN_SERIAL TRUE)
 add_test(NAME integration.dashboard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/dashboard.sh
   $<TARGET_FILE:plugtherm-sim> $<TARGET_FILE:plugtherm-dash> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_dashboard 175)
 set_tests_properties(integration.dashboard PROPERTIES RUN_SERIAL TRUE)

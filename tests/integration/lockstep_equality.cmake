@@ -1,10 +1,19 @@
 # The same scenario in-process and distributed (trainer + one plugtherm-edge per zone over DDS,
-# lockstep) with the same seed gives the same KPIs, bit for bit.
+# lockstep) with the same seed gives the same KPIs, bit for bit, and the trainer service answered
+# every retrain (the agents' local fallback gives the same bits, so equal KPIs alone prove
+# nothing about the trainer). -DCONTROLLER_TOML="..." runs both with those controller keys.
 set(B ${DATA}/buildings/athens_office.toml)
 set(W ${DATA}/weather/GRC_Athens.167160_IWEC.epw)
+if(NOT DEFINED DAYS)
+  set(DAYS 3)
+endif()
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
-set(ARGS run --building ${B} --weather ${W} --season summer --controller nfq --tradeoff 0.5 --seed 3 --zones 2 --days 3)
+set(ARGS run --building ${B} --weather ${W} --season summer --controller nfq --tradeoff 0.5 --seed 3 --zones 2 --days ${DAYS})
+if(DEFINED CONTROLLER_TOML)
+  file(WRITE ${OUT}/controller.toml "${CONTROLLER_TOML}\n")
+  list(APPEND ARGS --controller-config ${OUT}/controller.toml)
+endif()
 execute_process(COMMAND ${SIM} ${ARGS} --json ${OUT}/inproc.json RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "in-process run failed: ${err}")
@@ -35,4 +44,18 @@ string(JSON misses GET "${b}" setpoint_misses)
 if(retrains LESS 2 OR NOT misses EQUAL 0)
   message(FATAL_ERROR "distributed run: ${retrains} retrains, ${misses} misses")
 endif()
-message(STATUS "lockstep equality: retrains ${retrains}, energy identical")
+
+# Every retrain an agent made is a model the trainer trained and saved, and no agent fell back.
+execute_process(COMMAND sqlite3 ${OUT}/state/trainer/models.sqlite "SELECT COUNT(*) FROM models"
+                OUTPUT_VARIABLE served OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT served EQUAL retrains)
+  file(READ ${OUT}/state/trainer.log trainer_log)
+  message(FATAL_ERROR "the trainer served ${served} of ${retrains} retrains; trainer log:\n${trainer_log}")
+endif()
+foreach(zone zone0 zone1)
+  file(STRINGS ${OUT}/state/${zone}.log fallbacks REGEX "training locally|refused")
+  if(fallbacks)
+    message(FATAL_ERROR "${zone} trained locally: ${fallbacks}")
+  endif()
+endforeach()
+message(STATUS "lockstep equality: retrains ${retrains}, all served by the trainer, energy identical")
