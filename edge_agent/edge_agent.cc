@@ -51,12 +51,15 @@ class EdgeAgent::RemoteRetrainer final : public control::Retrainer {
  private:
   // The trainer's model for `r`; nothing when it was not sent, was refused or timed out.
   std::optional<learning::QModel> Ask(const control::RetrainRequest& r) {
+    const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(agent_.config_.remote_timeout_s * 1000));
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    // Requests are volatile: one written before a trainer has matched is lost, and we would wait
+    // out the whole timeout for nothing (a trainer that has just started, or restarted).
+    agent_.requests_->WaitForReaders(1, timeout);
     if (Status s = agent_.requests_->Write(ToMessage(r)); !s.ok()) {
       Log(agent_.config_, "train request not sent: " + s.message());
       return std::nullopt;
     }
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::milliseconds(static_cast<int64_t>(agent_.config_.remote_timeout_s * 1000));
     while (std::chrono::steady_clock::now() < deadline) {
       agent_.models_->Wait(std::chrono::milliseconds(20));
       if (auto answer = agent_.TakeAnswer(r.request_id)) return answer;

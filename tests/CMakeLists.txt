@@ -68,8 +68,9 @@ add_test(NAME integration.agent_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integra
 
 add_executable(plugtherm-integration-tests integration/model_rejection_test.cc)
 target_link_libraries(plugtherm-integration-tests PRIVATE plugtherm_sim GTest::gtest_main ZLIB::ZLIB)
-target_compile_definitions(plugtherm-integration-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>")
-add_dependencies(plugtherm-integration-tests plugtherm-edge)
+target_compile_definitions(plugtherm-integration-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>"
+  PLUGTHERM_TRAINER_BIN="$<TARGET_FILE:plugtherm-trainer>")
+add_dependencies(plugtherm-integration-tests plugtherm-edge plugtherm-trainer)
 gtest_discover_tests(plugtherm-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
 add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc)

@@ -1,7 +1,8 @@
 // A real plugtherm-edge process on loopback, fed by this test over DDS: forged or corrupt
 // ModelUpdates (other zone, NaN weights, wrong shape, stale version, bad checksum) are refused
 // and counted, the last good model stays, and the agent keeps answering, also through a NaN
-// reading, always within its set-point bounds.
+// reading, always within its set-point bounds. Every model the agent installs, its own retrains
+// included, survives a kill -9; a trainer with other learning settings refuses at once.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,12 +31,7 @@ class ModelRejection : public ::testing::Test {
     dir_ = std::filesystem::temp_directory_path() / ("plugtherm_forge_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
-    agent_ = std::make_unique<distributed::ChildProcess>(
-        "plugtherm-edge",
-        std::vector<std::string>{PLUGTHERM_EDGE_BIN, "--zone", kZone, "--domain", std::to_string(kDomain), "--state-dir",
-                                 (dir_ / "edge").string(), "--trainer", "embedded", "--lockstep"},
-        (dir_ / "edge.log").string());
-    ASSERT_TRUE(agent_->Start().ok());
+    Launch({"--trainer", "embedded"});
     node_ = std::move(dds::Node::Create({kDomain, "forger", ""})).value();
     states_.emplace(*node_->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState));
     models_.emplace(*node_->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched));
@@ -46,7 +42,56 @@ class ModelRejection : public ::testing::Test {
   }
   void TearDown() override {
     agent_->Stop();
+    if (trainer_) trainer_->Stop();
     std::filesystem::remove_all(dir_);
+  }
+
+  // (Re)starts the agent on a fresh state directory with `extra` flags.
+  void Launch(const std::vector<std::string>& extra) {
+    if (agent_) agent_->Stop();
+    std::filesystem::remove_all(dir_ / "edge");
+    std::vector<std::string> args{PLUGTHERM_EDGE_BIN, "--zone", kZone, "--domain", std::to_string(kDomain), "--state-dir",
+                                  (dir_ / "edge").string(), "--lockstep"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    agent_ = std::make_unique<distributed::ChildProcess>("plugtherm-edge", args, (dir_ / "edge.log").string());
+    ASSERT_TRUE(agent_->Start().ok());
+  }
+
+  void StartTrainer(const std::string& name, const std::vector<std::string>& extra) {
+    if (trainer_) trainer_->Stop();
+    std::vector<std::string> args{PLUGTHERM_TRAINER_BIN, "--domain", std::to_string(kDomain), "--state-dir",
+                                  (dir_ / name).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    trainer_ = std::make_unique<distributed::ChildProcess>("plugtherm-trainer", args, (dir_ / (name + ".log")).string());
+    ASSERT_TRUE(trainer_->Start().ok());
+    // Its writers exist once it names its digest; a request sent before it matches is lost.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (Slurp(dir_ / (name + ".log")).find("serving learning configuration digest") == std::string::npos &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  }
+
+  static std::string Slurp(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+
+  // Enough transitions on one day (13, the minimum is 12), then the next day's first step: the
+  // agent retrains. Returns that step's status.
+  msg::AgentStatus StepUntilRetrain(int64_t& step) {
+    for (int i = 0; i < 14; ++i) StepAgent(step++);
+    step += 144;
+    return StepAgent(step++);
+  }
+
+  void KillAndRestartAgent() {
+    kill(agent_->pid(), SIGKILL);
+    for (int i = 0; i < 200 && agent_->restarts() == 0; ++i) {
+      agent_->CheckAlive(true);  // reaps the dead agent and starts it again
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_EQ(agent_->restarts(), 1);
   }
 
   // Sends the state of `step` (10-minute steps from 1 Jan 08:00) and returns the agent's status.
@@ -104,6 +149,7 @@ class ModelRejection : public ::testing::Test {
 
   std::filesystem::path dir_;
   std::unique_ptr<distributed::ChildProcess> agent_;
+  std::unique_ptr<distributed::ChildProcess> trainer_;
   std::unique_ptr<dds::Node> node_;
   std::optional<dds::Writer<msg::ZoneState>> states_;
   std::optional<dds::Writer<msg::ModelUpdate>> models_;
@@ -171,17 +217,68 @@ TEST_F(ModelRejection, RestartedAgentResumesFromItsBookAndModel) {
   for (int tries = 0; tries < 50 && before.model_version() != 3u; ++tries) before = StepAgent(step++);
   ASSERT_EQ(before.model_version(), 3u);
   ASSERT_GT(before.book_seq(), 5);
-  kill(agent_->pid(), SIGKILL);
-  for (int i = 0; i < 200 && agent_->restarts() == 0; ++i) {
-    agent_->CheckAlive(true);  // reaps the dead agent and starts it again
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_EQ(agent_->restarts(), 1);
+  KillAndRestartAgent();
   const msg::AgentStatus after = StepAgent(step + 5);
   EXPECT_EQ(after.model_version(), 3u);
   EXPECT_EQ(after.book_seq(), before.book_seq());  // nothing lost; the pending step is not replayed
   const msg::AgentStatus next = StepAgent(step + 6);
   EXPECT_EQ(next.book_seq(), before.book_seq() + 1);
+}
+
+// The embedded trainer's model is saved like a received one, so a restart resumes it.
+TEST_F(ModelRejection, OwnRetrainIsSavedAndResumedAfterKill) {
+  int64_t step = 1;
+  const msg::AgentStatus retrained = StepUntilRetrain(step);
+  ASSERT_GE(retrained.retrains(), 1);
+  ASSERT_EQ(retrained.model_version(), static_cast<uint64_t>(retrained.retrains()));
+  KillAndRestartAgent();
+  // Its first step is a new day to it, so it may retrain once more on top of the resumed model.
+  const msg::AgentStatus after = StepAgent(step + 5);
+  EXPECT_EQ(after.model_version(), retrained.model_version() + static_cast<uint64_t>(after.retrains()))
+      << "the restarted agent lost its own retrain";
+}
+
+// No trainer on the domain: the agent trains locally after its timeout, counts it, and keeps it.
+TEST_F(ModelRejection, FallbackRetrainIsCountedSavedAndResumed) {
+  Launch({"--trainer", "remote", "--remote-timeout", "0.5"});
+  int64_t step = 1;
+  const msg::AgentStatus retrained = StepUntilRetrain(step);
+  ASSERT_GE(retrained.retrains(), 1);
+  ASSERT_EQ(retrained.model_version(), static_cast<uint64_t>(retrained.retrains()));
+  EXPECT_EQ(retrained.remote_fallbacks(), retrained.retrains());
+  EXPECT_EQ(retrained.remote_answered(), 0);
+  EXPECT_EQ(retrained.remote_refused(), 0);
+  KillAndRestartAgent();
+  // Its first step is a new day to it, so it may retrain once more on top of the resumed model.
+  const msg::AgentStatus after = StepAgent(step + 5);
+  EXPECT_EQ(after.model_version(), retrained.model_version() + static_cast<uint64_t>(after.retrains()))
+      << "the restarted agent lost its fallback retrain";
+}
+
+// A trainer with the agent's settings answers; one with other NFQ settings refuses by name, and
+// the agent trains locally at once instead of waiting out its 30 s timeout.
+TEST_F(ModelRejection, TrainerAnswersItsOwnConfigAndRefusesAnother) {
+  std::ofstream(dir_ / "other.toml") << "nfq_iterations = 4\n";
+  StartTrainer("trainer", {});
+  Launch({"--trainer", "remote", "--remote-timeout", "30"});
+  int64_t step = 1;
+  msg::AgentStatus st = StepUntilRetrain(step);
+  ASSERT_GE(st.retrains(), 1);
+  EXPECT_EQ(st.remote_answered(), st.retrains());
+  EXPECT_EQ(st.remote_fallbacks(), 0);
+  const int64_t answered = st.remote_answered();
+
+  StartTrainer("other-trainer", {"--controller-config", (dir_ / "other.toml").string()});
+  const auto start = std::chrono::steady_clock::now();
+  step += 144;  // the next day's first step retrains again
+  st = StepAgent(step++);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(15)) << "the agent waited for its timeout:\n" << Slurp(dir_ / "edge.log") << Slurp(dir_ / "other-trainer.log");
+  EXPECT_EQ(st.model_version(), static_cast<uint64_t>(answered) + 1);
+  EXPECT_EQ(st.remote_answered(), answered);
+  EXPECT_EQ(st.remote_refused(), 1);
+  EXPECT_EQ(st.remote_fallbacks(), 1);
+  const std::string text = Slurp(dir_ / "other-trainer.log");
+  EXPECT_NE(text.find("of zone forge-zone refused: its learning configuration digest"), std::string::npos) << text;
 }
 
 }  // namespace
