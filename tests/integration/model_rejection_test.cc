@@ -281,6 +281,35 @@ TEST_F(ModelRejection, TrainerAnswersItsOwnConfigAndRefusesAnother) {
   EXPECT_NE(text.find("of zone forge-zone refused: its learning configuration digest"), std::string::npos) << text;
 }
 
+// While it waits for its retrain, the agent takes only the answer to its own request: another
+// valid update (here a newer one) is installed after the step, not in the middle of the retrain,
+// where it made the answer look stale and the agent wait out its timeout. The test plays the trainer.
+TEST_F(ModelRejection, AnotherUpdateDuringARetrainWaitsForTheStepToEnd) {
+  auto requests = *node_->MakeReader<msg::TrainRequest, msg::TrainRequestPubSubType>(dds::kTrainRequestTopic, dds::QosPreset::kRequest);
+  Launch({"--trainer", "remote", "--remote-timeout", "30"});
+  std::thread trainer([&] {
+    msg::TrainRequest r;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+    while (!requests.Take(r) && std::chrono::steady_clock::now() < deadline) requests.Wait(std::chrono::milliseconds(20));
+    models_->Write(Update(50, ValidModel(9)));  // answers no request
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // latched, one per zone: let it arrive first
+    msg::ModelUpdate answer = Update(r.base_version() + 1, ValidModel(10));
+    answer.request_id(r.request_id());
+    answer.trained_up_to_seq(r.up_to_seq());
+    models_->Write(answer);
+  });
+  int64_t step = 1;
+  const msg::AgentStatus retrained = StepUntilRetrain(step);
+  trainer.join();
+  EXPECT_EQ(retrained.remote_answered(), 1);
+  EXPECT_EQ(retrained.remote_fallbacks(), 0);
+  EXPECT_EQ(retrained.model_version(), 1u) << "the retrain's own answer is the step's model";
+  msg::AgentStatus st = StepAgent(step++);
+  for (int tries = 0; tries < 20 && st.model_version() != 50u; ++tries) st = StepAgent(step++);
+  EXPECT_EQ(st.model_version(), 50u) << "the other update is installed after the step";
+  EXPECT_EQ(st.rejected_models(), 0u);
+}
+
 }  // namespace
 }  // namespace plugtherm
 
