@@ -71,7 +71,7 @@ int RunEcho(const CommonOptions& common, const EchoArgs& a) {
 void RegisterEcho(CLI::App& app, const std::shared_ptr<CommonOptions>& common) {
   auto a = std::make_shared<EchoArgs>();
   CLI::App* cmd = app.add_subcommand("echo", "print the samples of a topic as they arrive");
-  cmd->add_option("topic", a->topic, "zone_state, setpoint, transition, train_request, model_update, agent_status, book_watermark")->required();
+  cmd->add_option("topic", a->topic, "zone_state, setpoint, transition, train_request, train_refusal, model_update, agent_status, book_watermark")->required();
   cmd->add_option("--zone", a->zone, "only this zone");
   cmd->add_flag("--once", a->once, "print one sample and exit (non-zero if none comes)");
   auto* json = cmd->add_flag("--json", a->json, "one JSON object per line");

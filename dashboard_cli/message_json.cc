@@ -46,6 +46,13 @@ nlohmann::json ToJson(const msg::TrainRequest& m) {
           {"base_model_bytes", m.base_model().size()}, {"config_digest", m.config_digest()}};
 }
 
+nlohmann::json ToJson(const msg::TrainRefusal& m) {
+  return {{"zone_id", m.zone_id()},
+          {"request_id", m.request_id()},
+          {"agent_digest", m.agent_digest()},
+          {"trainer_digest", m.trainer_digest()}};
+}
+
 nlohmann::json ToJson(const msg::ModelUpdate& m) {
   return {{"zone_id", m.zone_id()},
           {"version", m.version()},

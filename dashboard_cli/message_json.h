@@ -12,6 +12,7 @@ nlohmann::json ToJson(const msg::ZoneState& m);
 nlohmann::json ToJson(const msg::Setpoint& m);
 nlohmann::json ToJson(const msg::Transition& m);
 nlohmann::json ToJson(const msg::TrainRequest& m);
+nlohmann::json ToJson(const msg::TrainRefusal& m);
 nlohmann::json ToJson(const msg::ModelUpdate& m);
 nlohmann::json ToJson(const msg::AgentStatus& m);
 nlohmann::json ToJson(const msg::BookWatermark& m);

@@ -31,6 +31,7 @@ const std::vector<TopicInfo>& Topics() {
       {"setpoint", dds::kSetpointTopic, "plugtherm::msg::Setpoint", dds::QosPreset::kCommand},
       {"transition", dds::kTransitionTopic, "plugtherm::msg::Transition", dds::QosPreset::kTrainingData},
       {"train_request", dds::kTrainRequestTopic, "plugtherm::msg::TrainRequest", dds::QosPreset::kRequest},
+      {"train_refusal", dds::kTrainRefusalTopic, "plugtherm::msg::TrainRefusal", dds::QosPreset::kRequest},
       {"model_update", dds::kModelUpdateTopic, "plugtherm::msg::ModelUpdate", dds::QosPreset::kLatched},
       {"agent_status", dds::kAgentStatusTopic, "plugtherm::msg::AgentStatus", dds::QosPreset::kLatched},
       {"book_watermark", dds::kBookWatermarkTopic, "plugtherm::msg::BookWatermark", dds::QosPreset::kLatched},
@@ -53,6 +54,7 @@ Result<std::unique_ptr<TopicTap>> TopicTap::Open(dds::Node& node, const TopicInf
   else if (t.name == "setpoint") poll = Make<msg::Setpoint, msg::SetpointPubSubType>(node, t, zone);
   else if (t.name == "transition") poll = Make<msg::Transition, msg::TransitionPubSubType>(node, t, zone);
   else if (t.name == "train_request") poll = Make<msg::TrainRequest, msg::TrainRequestPubSubType>(node, t, zone);
+  else if (t.name == "train_refusal") poll = Make<msg::TrainRefusal, msg::TrainRefusalPubSubType>(node, t, zone);
   else if (t.name == "model_update") poll = Make<msg::ModelUpdate, msg::ModelUpdatePubSubType>(node, t, zone);
   else if (t.name == "agent_status") poll = Make<msg::AgentStatus, msg::AgentStatusPubSubType>(node, t, zone);
   else if (t.name == "book_watermark") poll = Make<msg::BookWatermark, msg::BookWatermarkPubSubType>(node, t, zone);
