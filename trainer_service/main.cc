@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   app.add_option("--controller", variant, "the agents' learning controller: nfq or nfq-paper")
       ->check(CLI::IsMember({"nfq", "nfq-paper"}));
   app.add_option("--controller-config", controller_config,
-                 "TOML of controller keys; the NFQ settings must match the agents' (plugtherm-sim passes the same file)");
+                 "TOML of controller keys (network and NFQ); they must match the agents' (plugtherm-sim passes the same file)");
   CLI11_PARSE(app, argc, argv);
   const auto v = *plugtherm::control::ParseControllerVariant(variant);
   config.controller = plugtherm::control::PresetConfig(v);
