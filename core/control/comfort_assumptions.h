@@ -16,10 +16,9 @@ struct ComfortAssumptions {
   int summer_first_month = 5;        // May..October wear summer clothing (northern hemisphere)
   int summer_last_month = 10;
 
-  double ClothingFor(int month) const {
-    const bool summer = month >= summer_first_month && month <= summer_last_month;
-    return summer ? clothing_summer_clo : clothing_winter_clo;
-  }
+  // The summer-clothing months, which are also the months a heat pump cools.
+  bool IsSummer(int month) const { return month >= summer_first_month && month <= summer_last_month; }
+  double ClothingFor(int month) const { return IsSummer(month) ? clothing_summer_clo : clothing_winter_clo; }
   // PMV of the occupants; mean_radiant_c NaN means "use air temperature".
   Result<double> Pmv(double air_c, double rh_pct, double mean_radiant_c, int month) const {
     comfort::PmvInputs in;

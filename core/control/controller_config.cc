@@ -22,10 +22,16 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.nfq.gamma = 0.9;
   c.comfort_guard = true;
   c.guard_band = 0.15;
+  c.guard_hold_periods = 6;
+  c.decide_every_periods = 3;
+  c.prior_days = 7;
+  c.prior_is_default = true;
+  c.prior_exponent = 2;
+  c.switch_margin = 0.05;
+  c.exploration.sigma = 1.0;
   c.retrain_on_terminal = false;
   c.terminals_end_episodes = false;
   c.comfort_penalty = 1.0;
-  c.switch_margin = 0.02;
   c.mask_bound_actions = true;
   c.radiant_sensor = true;
   return c;
@@ -53,6 +59,16 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
     return Status::InvalidArgument(fmt::format("comfort_penalty {} outside 0..100", c.comfort_penalty));
   if (!(c.guard_band >= 0 && c.guard_band <= c.comfort_limit))
     return Status::InvalidArgument(fmt::format("guard_band {} outside 0..comfort_limit", c.guard_band));
+  if (c.guard_hold_periods < 0 || c.guard_hold_periods > 1000)
+    return Status::InvalidArgument(fmt::format("guard_hold_periods {} outside 0..1000", c.guard_hold_periods));
+  if (c.decide_every_periods < 1 || c.decide_every_periods > 144)
+    return Status::InvalidArgument(fmt::format("decide_every_periods {} outside 1..144", c.decide_every_periods));
+  if (c.prior_days < 0 || c.prior_days > 3650)
+    return Status::InvalidArgument(fmt::format("prior_days {} outside 0..3650", c.prior_days));
+  if (!(c.prior_deadband > 0 && c.prior_deadband <= 1))
+    return Status::InvalidArgument(fmt::format("prior_deadband {} outside (0, 1]", c.prior_deadband));
+  if (!(c.prior_exponent >= 0.1 && c.prior_exponent <= 10))
+    return Status::InvalidArgument(fmt::format("prior_exponent {} outside 0.1..10", c.prior_exponent));
   if (!(c.switch_margin >= 0 && c.switch_margin <= 10))
     return Status::InvalidArgument(fmt::format("switch_margin {} outside 0..10", c.switch_margin));
   return ValidateNfqConfig(c.nfq);

@@ -50,13 +50,31 @@ struct ControllerConfig {
   // With the guard: once |PMV| is within this much of the limit, the policy may not move the
   // set-point further from comfort (else it walks back into the guard, step after step).
   double guard_band = 0;
+  // After the guard moved the set-point, the policy may not move it back away from comfort for
+  // this many periods (else policy and guard take turns at the limit).
+  int guard_hold_periods = 0;
+  // The policy (and exploration) acts every this many occupied periods and keeps the set-point
+  // in between; the guard acts every period. Fewer decisions, fewer reversals.
+  int decide_every_periods = 1;
+  // For the first prior_days days of a book, before the network has seen the house, the
+  // set-point walks toward the PMV a user of that trade-off would choose:
+  //   target = tr^prior_exponent * (comfort_limit - guard_band), on the cheap side (cool in
+  // winter, warm in summer), moving one step when PMV is more than prior_deadband off; no
+  // exploration.
+  int prior_days = 0;
+  double prior_deadband = 0.15;
+  double prior_exponent = 1;
+  // After prior_days, the prior's move replaces "keep" as the default the policy departs from
+  // only when another action's Q is lower by more than switch_margin.
+  bool prior_is_default = false;
   bool retrain_on_terminal = true;     // (paper) retrain after every terminal cost
   bool terminals_end_episodes = true;  // (paper) a terminal's target is not bootstrapped
   // Added to the standardised cost of a step that ends with |PMV| > comfort_limit, so the
   // learner avoids the states where the guard must act, whatever the trade-off.
   double comfort_penalty = 0;
-  // Keep the set-point unless another action's Q is lower by more than this (normalised-return
-  // units): a noisy fit otherwise flips the set-point up and down step after step.
+  // Keep the set-point (or take the prior's move, prior_is_default) unless another action's Q is
+  // lower by more than this (normalised-return units): a noisy fit otherwise flips the
+  // set-point up and down step after step.
   double switch_margin = 0;
   // The thermostat has a globe (mean radiant) sensor, so PMV uses the measured radiant
   // temperature. Without it PMV takes the radiant temperature as the air's, and in the Athens

@@ -57,6 +57,12 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("feature_hour_of_day", cc.features.hour_of_day);
   k.Get("comfort_guard", cc.comfort_guard);
   k.Get("guard_band", cc.guard_band);
+  k.Get("guard_hold_periods", cc.guard_hold_periods);
+  k.Get("decide_every_periods", cc.decide_every_periods);
+  k.Get("prior_days", cc.prior_days);
+  k.Get("prior_deadband", cc.prior_deadband);
+  k.Get("prior_is_default", cc.prior_is_default);
+  k.Get("prior_exponent", cc.prior_exponent);
   k.Get("retrain_on_terminal", cc.retrain_on_terminal);
   k.Get("terminals_end_episodes", cc.terminals_end_episodes);
   k.Get("comfort_penalty", cc.comfort_penalty);

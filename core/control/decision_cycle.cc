@@ -165,7 +165,8 @@ bool DecisionCycle::Retrain() {
   return true;
 }
 
-Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, SetpointSource& source) {
+Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, Action fallback,
+                                            SetpointSource& source) {
   if (rng_.Uniform() < epsilon_.epsilon()) {
     source = SetpointSource::kExploration;
     ++stats_.explorations;
@@ -178,10 +179,31 @@ Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, uint8_t 
   }
   source = SetpointSource::kPolicy;
   const Action best = Greedy(q, allowed);
-  if (best != Action::kKeep && Allows(allowed, Action::kKeep) &&
-      q[static_cast<size_t>(Action::kKeep)] - q[static_cast<size_t>(best)] <= config_.switch_margin)
-    return Action::kKeep;
+  if (best != fallback && Allows(allowed, fallback) &&
+      q[static_cast<size_t>(fallback)] - q[static_cast<size_t>(best)] <= config_.switch_margin)
+    return fallback;
   return best;
+}
+
+bool DecisionCycle::InPriorPeriod(LocalSeconds now) const {
+  if (config_.prior_days <= 0) return false;
+  return transitions_.empty() || now - transitions_.front().step_time < static_cast<int64_t>(config_.prior_days) * 86400;
+}
+
+Action DecisionCycle::PriorMove(double pmv, LocalSeconds now, uint8_t allowed) const {
+  const double cheap_side = config_.comfort.IsSummer(ToCivil(now).month) ? 1.0 : -1.0;
+  const double target =
+      cheap_side * std::pow(config_.tradeoff, config_.prior_exponent) * (config_.comfort_limit - config_.guard_band);
+  Action a = Action::kKeep;
+  if (pmv < target - config_.prior_deadband) a = Action::kIncrease;
+  if (pmv > target + config_.prior_deadband) a = Action::kDecrease;
+  return Allows(allowed, a) ? a : Action::kKeep;
+}
+
+bool DecisionCycle::PolicyDecidesAt(LocalSeconds now) const {
+  if (config_.decide_every_periods <= 1) return true;
+  const int64_t into_day = ((now % 86400) + 86400) % 86400 - static_cast<int64_t>(config_.occupied_from_hour) * 3600;
+  return (into_day / config_.period_s) % config_.decide_every_periods == 0;
 }
 
 std::optional<Action> DecisionCycle::GuardAction(double pmv, uint8_t allowed) const {
@@ -232,10 +254,10 @@ Decision DecisionCycle::Step(const Observation& obs) {
 
   SetpointSource source = SetpointSource::kFailsafe;
   uint8_t allowed = AllowedActions(config_, setpoint_c_);
-  if (config_.comfort_guard && std::fabs(d.pmv) > config_.comfort_limit - config_.guard_band) {
-    const Action away = d.pmv > 0 ? Action::kIncrease : Action::kDecrease;
-    allowed = static_cast<uint8_t>(allowed & ~(1u << static_cast<int>(away)));
-  }
+  auto forbid = [&allowed](Action a) { allowed = static_cast<uint8_t>(allowed & ~(1u << static_cast<int>(a))); };
+  if (config_.comfort_guard && std::fabs(d.pmv) > config_.comfort_limit - config_.guard_band)
+    forbid(d.pmv > 0 ? Action::kIncrease : Action::kDecrease);
+  if (now < guard_hold_until_) forbid(guard_away_);
   Action action;
   if (terminal && !config_.comfort_guard) {
     action = FailsafeAction(d.pmv);
@@ -243,8 +265,19 @@ Decision DecisionCycle::Step(const Observation& obs) {
   } else if (const auto guard = GuardAction(d.pmv, allowed)) {
     action = *guard;
     ++stats_.failsafe_actions;
+    if (action != Action::kKeep) {
+      guard_away_ = action == Action::kIncrease ? Action::kDecrease : Action::kIncrease;
+      guard_hold_until_ = now + static_cast<int64_t>(config_.guard_hold_periods) * config_.period_s;
+    }
+  } else if (InPriorPeriod(now)) {
+    action = PriorMove(d.pmv, now, allowed);
+    source = SetpointSource::kPolicy;
+  } else if (!PolicyDecidesAt(now)) {
+    action = Action::kKeep;
+    source = SetpointSource::kPolicy;
   } else {
-    action = ChooseGreedyOrExplore(q, allowed, source);
+    const Action fallback = config_.prior_is_default ? PriorMove(d.pmv, now, allowed) : Action::kKeep;
+    action = ChooseGreedyOrExplore(q, allowed, fallback, source);
   }
   setpoint_c_ = ApplyAction(setpoint_c_, action, config_.bounds);
   pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_};

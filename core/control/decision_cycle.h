@@ -122,9 +122,16 @@ class DecisionCycle {
                     const Observation& obs, Decision& d);
   // Refits the model to the whole book; false when there is too little data yet.
   bool Retrain();
-  Action ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, SetpointSource& source);
+  // `fallback`: the action kept unless another is better by more than switch_margin.
+  Action ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, Action fallback, SetpointSource& source);
   // The comfort guard's move when |PMV| is past the limit, or nothing when it need not act.
   std::optional<Action> GuardAction(double pmv, uint8_t allowed) const;
+  // The prior's move toward the trade-off's PMV target.
+  Action PriorMove(double pmv, LocalSeconds now, uint8_t allowed) const;
+  // Whether the book is younger than prior_days (the prior alone decides).
+  bool InPriorPeriod(LocalSeconds now) const;
+  // Whether the policy decides at `now` (every decide_every_periods occupied periods).
+  bool PolicyDecidesAt(LocalSeconds now) const;
 
   ControllerConfig config_;
   std::string zone_id_;
@@ -144,6 +151,8 @@ class DecisionCycle {
   int64_t next_seq_ = 1;
   int64_t last_trained_day_ = std::numeric_limits<int64_t>::min();
   std::optional<Pending> pending_;
+  LocalSeconds guard_hold_until_ = std::numeric_limits<LocalSeconds>::min();
+  Action guard_away_ = Action::kKeep;  // the move the guard's hold forbids
   double setpoint_c_;
   CycleStats stats_;
 };
