@@ -12,6 +12,7 @@ add_executable(plugtherm-unit-tests
   ../core/learning/nfq_trainer_test.cc
   ../core/control/rules_test.cc
   ../core/control/decision_cycle_test.cc
+  ../core/control/nfq_rules_test.cc
   ../core/control/controller_config_keys_test.cc
   ../core/control/learning_digest_test.cc
   ../core/storage/transitions_book_test.cc

@@ -26,7 +26,7 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.decide_every_periods = 3;
   c.prior_days = 7;
   c.prior_is_default = true;
-  c.prior_exponent = 2;
+  c.prior_exponent = 3;
   c.switch_margin = 0.05;
   c.exploration.sigma = 1.0;
   c.retrain_on_terminal = false;

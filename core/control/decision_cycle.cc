@@ -253,7 +253,10 @@ Decision DecisionCycle::Step(const Observation& obs) {
   if (!occupied) return d;
 
   SetpointSource source = SetpointSource::kFailsafe;
-  uint8_t allowed = AllowedActions(config_, setpoint_c_);
+  // The guard may take any move within the bounds; the policy and the prior also not one
+  // away from comfort near the limit or during the guard's hold.
+  const uint8_t within_bounds = AllowedActions(config_, setpoint_c_);
+  uint8_t allowed = within_bounds;
   auto forbid = [&allowed](Action a) { allowed = static_cast<uint8_t>(allowed & ~(1u << static_cast<int>(a))); };
   if (config_.comfort_guard && std::fabs(d.pmv) > config_.comfort_limit - config_.guard_band)
     forbid(d.pmv > 0 ? Action::kIncrease : Action::kDecrease);
@@ -262,7 +265,7 @@ Decision DecisionCycle::Step(const Observation& obs) {
   if (terminal && !config_.comfort_guard) {
     action = FailsafeAction(d.pmv);
     ++stats_.failsafe_actions;
-  } else if (const auto guard = GuardAction(d.pmv, allowed)) {
+  } else if (const auto guard = GuardAction(d.pmv, within_bounds)) {
     action = *guard;
     ++stats_.failsafe_actions;
     if (action != Action::kKeep) {

@@ -39,19 +39,41 @@ void OracleController::SeedScaler(const StepContext& ctx) {
   seeded_ = true;
 }
 
-double OracleController::PathCost(const StepContext& ctx, double target_c) const {
+OracleController::Path OracleController::SetpointPath(const StepContext& ctx, double target_c) const {
   zone::Zone z = *ctx.zone;
   const auto& steps = ctx.drivers->steps;
-  double setpoint = setpoint_c_, total = 0;
+  double setpoint = setpoint_c_, total = 0, first = NAN;
   const size_t end = std::min(steps.size(), static_cast<size_t>(ctx.step + horizon_));
   for (size_t i = static_cast<size_t>(ctx.step); i < end; ++i) {
     const bool occ = Occupied(steps[i].seconds_of_year);
     if (occ) setpoint = config_.bounds.Clamp(StepToward(setpoint, target_c));
+    if (std::isnan(first)) first = setpoint;
     const auto cmd = occ ? zone::HvacCommand::Setpoint(setpoint) : zone::HvacCommand::Off();
     const auto r = z.Step(steps[i], ctx.drivers->dt_s, cmd, (*ctx.people)[i]);
     if (occ) total += cost_.Cost(r.electricity_kwh, AbsPmv(r, steps[i].seconds_of_year + ctx.drivers->dt_s));
   }
-  return total;
+  return {total, first};
+}
+
+OracleController::Path OracleController::PmvPath(const StepContext& ctx, double target_pmv) const {
+  constexpr double kDeadband = 0.1;
+  zone::Zone z = *ctx.zone;
+  const auto& steps = ctx.drivers->steps;
+  double setpoint = setpoint_c_, total = 0, first = NAN;
+  const size_t end = std::min(steps.size(), static_cast<size_t>(ctx.step + horizon_));
+  for (size_t i = static_cast<size_t>(ctx.step); i < end; ++i) {
+    const bool occ = Occupied(steps[i].seconds_of_year);
+    if (occ) {
+      auto pmv = config_.comfort.Pmv(z.air_c(), z.relative_humidity_pct(), z.mean_radiant_c(), MonthOf(steps[i].seconds_of_year));
+      if (pmv.ok() && *pmv < target_pmv - kDeadband) setpoint = config_.bounds.Clamp(setpoint + 1);
+      if (pmv.ok() && *pmv > target_pmv + kDeadband) setpoint = config_.bounds.Clamp(setpoint - 1);
+    }
+    if (std::isnan(first)) first = setpoint;
+    const auto cmd = occ ? zone::HvacCommand::Setpoint(setpoint) : zone::HvacCommand::Off();
+    const auto r = z.Step(steps[i], ctx.drivers->dt_s, cmd, (*ctx.people)[i]);
+    if (occ) total += cost_.Cost(r.electricity_kwh, AbsPmv(r, steps[i].seconds_of_year + ctx.drivers->dt_s));
+  }
+  return {total, first};
 }
 
 ControllerCommand OracleController::Decide(const StepContext& ctx) {
@@ -62,15 +84,14 @@ ControllerCommand OracleController::Decide(const StepContext& ctx) {
     cost_.Observe(ctx.observation.energy_kwh, pmv.ok() ? std::fabs(*pmv) : 3.0);
   }
   if (!ctx.occupied) return {zone::HvacCommand::Off(), NAN, control::SetpointSource::kUnoccupied, NAN, 0};
-  double best_target = setpoint_c_, best_cost = std::numeric_limits<double>::infinity();
-  for (double target = config_.bounds.min_c; target <= config_.bounds.max_c + 1e-9; target += 1.0) {
-    const double c = PathCost(ctx, target);
-    if (c < best_cost) {
-      best_cost = c;
-      best_target = target;
-    }
-  }
-  setpoint_c_ = config_.bounds.Clamp(StepToward(setpoint_c_, best_target));
+  Path best{std::numeric_limits<double>::infinity(), setpoint_c_};
+  auto consider = [&best](const Path& p) {
+    if (p.cost < best.cost) best = p;
+  };
+  for (double target = config_.bounds.min_c; target <= config_.bounds.max_c + 1e-9; target += 1.0)
+    consider(SetpointPath(ctx, target));
+  for (int k = -6; k <= 6; ++k) consider(PmvPath(ctx, 0.1 * k));
+  setpoint_c_ = best.first_setpoint_c;
   return {zone::HvacCommand::Setpoint(setpoint_c_), setpoint_c_, control::SetpointSource::kPolicy, NAN, 0};
 }
 

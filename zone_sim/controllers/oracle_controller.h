@@ -1,8 +1,10 @@
 // The limit to measure the learning controller against: model-predictive control that knows
 // the simulator's zone model, the coming weather and the occupants. With the learning
-// controller's action set (keep, +1 C, -1 C within the bounds) and its cost (trade-off of
-// standardised energy and |PMV|), it compares, over a receding horizon, every path that walks
-// the set-point to one target value and holds it there, and takes the first step of the best.
+// controllers' action set (keep, +1 C, -1 C within the bounds) and their cost (trade-off of
+// standardised energy and |PMV|), it compares, over a receding horizon, two families of paths
+// and takes the first step of the best: walk the set-point to one value and hold it there
+// (8 paths), and move it one step whenever PMV is more than 0.1 from one target PMV in
+// -0.6..0.6 (13 paths, which is how nfq's prior moves).
 // Its scaler is seeded from a pilot run of the season under a scheduled thermostat, then keeps
 // learning online as the NFQ controller's does.
 #pragma once
@@ -24,7 +26,13 @@ class OracleController final : public ZoneController {
   bool Occupied(int64_t seconds_of_year) const;
   double AbsPmv(const zone::ZoneStepResult& r, int64_t seconds_of_year) const;
   void SeedScaler(const StepContext& ctx);
-  double PathCost(const StepContext& ctx, double target_c) const;
+  // The cost of a path and its first set-point.
+  struct Path {
+    double cost;
+    double first_setpoint_c;
+  };
+  Path SetpointPath(const StepContext& ctx, double target_c) const;
+  Path PmvPath(const StepContext& ctx, double target_pmv) const;
 
   control::ControllerConfig config_;
   int horizon_;
