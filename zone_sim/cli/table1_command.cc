@@ -28,7 +28,10 @@ int RunTable1Command(const Table1Args& a) {
   o.seed = a.seed;
   auto paper = inputs->Controller(control::ControllerVariant::kNfqPaper);
   if (!paper.ok()) return Fail(paper.status());
-  o.controller = *paper;
+  o.paper = *paper;
+  auto nfq = inputs->Controller(control::ControllerVariant::kNfq);
+  if (!nfq.ok()) return Fail(nfq.status());
+  o.nfq = *nfq;
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };

@@ -37,9 +37,10 @@ struct Job {
 
 std::vector<Job> PlanJobs() {
   std::vector<Job> jobs;
-  for (Season s : kSeasons) {  // the slow learning runs first, so two threads finish together
-    for (double tr : kTradeoffs) jobs.push_back({s, *controllers::ParseControllerSpec("nfq"), tr, fmt::format("nfq tr={}", tr), {}, {}});
-  }
+  for (const char* learning : {"nfq-paper", "nfq"})  // the slow learning runs first, so two threads finish together
+    for (Season s : kSeasons)
+      for (double tr : kTradeoffs)
+        jobs.push_back({s, *controllers::ParseControllerSpec(learning), tr, fmt::format("{} tr={}", learning, tr), {}, {}});
   for (Season s : kSeasons) {
     for (double tr : kTradeoffs) jobs.push_back({s, *controllers::ParseControllerSpec("oracle"), tr, fmt::format("oracle tr={}", tr), {}, {}});
     for (int c = 20; c <= 27; ++c) {
@@ -64,7 +65,7 @@ void RunJobs(const Table1Options& o, std::vector<Job>& jobs) {
       ro.days = o.days;
       ro.seed = o.seed;
       ro.controller = j.controller;
-      ro.config = o.controller;
+      ro.config = j.controller.variant == control::ControllerVariant::kNfqPaper ? o.paper : o.nfq;
       ro.config.tradeoff = j.tradeoff;
       ro.config.seed = o.seed;
       ro.record_trajectory = true;
@@ -82,7 +83,9 @@ void RunJobs(const Table1Options& o, std::vector<Job>& jobs) {
 }
 
 struct SeasonView {
-  std::vector<const Job*> rbc, nfq, oracle;  // nfq/oracle indexed like kTradeoffs
+  // nfq: the paper's controller (nfq-paper); product: nfq. Learning runs and the oracle are
+  // indexed like kTradeoffs.
+  std::vector<const Job*> rbc, nfq, product, oracle;
   const Job* schedule = nullptr;
   double rbc_energy = 0, rbc_pmv = 0;
   double EnergySavings(const Job* j) const { return 100.0 * (1.0 - j->result.total.energy_kwh / rbc_energy); }
@@ -94,6 +97,7 @@ struct SeasonView {
 SeasonView ViewOf(const std::vector<Job>& jobs, Season s) {
   SeasonView v;
   v.nfq.resize(3);
+  v.product.resize(3);
   v.oracle.resize(3);
   for (const Job& j : jobs) {
     if (j.season != s) continue;
@@ -101,7 +105,9 @@ SeasonView ViewOf(const std::vector<Job>& jobs, Season s) {
     switch (j.controller.kind) {
       case controllers::ControllerSpec::Kind::kFixed: v.rbc.push_back(&j); break;
       case controllers::ControllerSpec::Kind::kSchedule: v.schedule = &j; break;
-      case controllers::ControllerSpec::Kind::kNfq: v.nfq[static_cast<size_t>(tri)] = &j; break;
+      case controllers::ControllerSpec::Kind::kNfq:
+        (j.controller.variant == control::ControllerVariant::kNfqPaper ? v.nfq : v.product)[static_cast<size_t>(tri)] = &j;
+        break;
       case controllers::ControllerSpec::Kind::kOracle: v.oracle[static_cast<size_t>(tri)] = &j; break;
     }
   }
@@ -123,6 +129,19 @@ std::vector<std::string> Dominating(const SeasonView& v, const Job* j) {
 
 double Share(double part, double whole) { return std::fabs(whole) > 1e-9 ? 100.0 * part / whole : NAN; }
 
+// A learning run at kTradeoffs[t]: its KPIs, savings, dominating RBCs and share of the oracle's gains.
+nlohmann::json LearningJson(const SeasonView& v, const Job* run, size_t t) {
+  nlohmann::json n = ToJson(run->result.total);
+  n["energy_savings_pct"] = v.EnergySavings(run);
+  n["comfort_savings_pct"] = v.ComfortSavings(run);
+  n["dominated_by"] = Dominating(v, run);
+  n["share_of_oracle_energy_savings_pct"] = Share(v.EnergySavings(run), v.EnergySavings(v.oracle[t]));
+  n["share_of_oracle_comfort_savings_pct"] = Share(v.ComfortSavings(run), v.ComfortSavings(v.oracle[t]));
+  n["tradeoff_gain_pct"] = v.TradeoffGain(run, kTradeoffs[t]);
+  n["share_of_oracle_tradeoff_gain_pct"] = Share(v.TradeoffGain(run, kTradeoffs[t]), v.TradeoffGain(v.oracle[t], kTradeoffs[t]));
+  return n;
+}
+
 nlohmann::json BuildJson(const Table1Options& o, const std::vector<Job>& jobs) {
   nlohmann::json j;
   j["building"] = o.building->name;
@@ -139,19 +158,12 @@ nlohmann::json BuildJson(const Table1Options& o, const std::vector<Job>& jobs) {
     sj["schedule"]["comfort_savings_pct"] = v.ComfortSavings(v.schedule);
     for (size_t t = 0; t < 3; ++t) {
       const std::string key = fmt::format("{}", kTradeoffs[t]);
-      nlohmann::json n = ToJson(v.nfq[t]->result.total);
-      n["energy_savings_pct"] = v.EnergySavings(v.nfq[t]);
-      n["comfort_savings_pct"] = v.ComfortSavings(v.nfq[t]);
-      n["dominated_by"] = Dominating(v, v.nfq[t]);
-      n["share_of_oracle_energy_savings_pct"] = Share(v.EnergySavings(v.nfq[t]), v.EnergySavings(v.oracle[t]));
-      n["share_of_oracle_comfort_savings_pct"] = Share(v.ComfortSavings(v.nfq[t]), v.ComfortSavings(v.oracle[t]));
-      n["tradeoff_gain_pct"] = v.TradeoffGain(v.nfq[t], kTradeoffs[t]);
-      n["share_of_oracle_tradeoff_gain_pct"] =
-          Share(v.TradeoffGain(v.nfq[t], kTradeoffs[t]), v.TradeoffGain(v.oracle[t], kTradeoffs[t]));
       const int si = s == Season::kWinter ? 0 : 1;
+      nlohmann::json n = LearningJson(v, v.nfq[t], t);
       n["paper"] = {{"retrains", kPaper[t].retrains[si]}, {"msatd", kPaper[t].msatd[si]},
                     {"energy_savings_pct", kPaper[t].energy_pct[si]}, {"comfort_savings_pct", kPaper[t].comfort_pct[si]}};
-      sj["nfq"][key] = n;
+      sj["nfq-paper"][key] = n;
+      sj["nfq"][key] = LearningJson(v, v.product[t], t);
       nlohmann::json orc = ToJson(v.oracle[t]->result.total);
       orc["energy_savings_pct"] = v.EnergySavings(v.oracle[t]);
       orc["comfort_savings_pct"] = v.ComfortSavings(v.oracle[t]);
@@ -174,34 +186,45 @@ std::string BuildMarkdown(const Table1Options& o, const std::vector<Job>& jobs, 
                     o.seed, o.days > 0 ? fmt::format("first {} days of each season", o.days) : "whole seasons",
                     o.building->occupancy.from_hour, o.building->occupancy.until_hour, w.rbc_energy, s.rbc_energy,
                     w.rbc_pmv, s.rbc_pmv, wall_s);
-  md += "## Learning performance\n\n| tradeoff | retrains (w / s) | paper | MSATD (w / s) | paper |\n|---|---|---|---|---|\n";
-  for (size_t t = 0; t < 3; ++t)
-    md += fmt::format("| {} | {} / {} | {:.0f} / {:.0f} | {:.4f} / {:.4f} | {:.4f} / {:.4f} |\n", kTradeoffs[t],
-                      w.nfq[t]->result.total.retrains, s.nfq[t]->result.total.retrains, kPaper[t].retrains[0],
-                      kPaper[t].retrains[1], w.nfq[t]->result.total.msatd, s.nfq[t]->result.total.msatd, kPaper[t].msatd[0],
-                      kPaper[t].msatd[1]);
-  md += "\n## Control performance\n\n| tradeoff | energy savings (w / s) | paper | comfort savings (w / s) | paper | RBCs better in both |\n|---|---|---|---|---|---|\n";
-  for (size_t t = 0; t < 3; ++t) {
-    auto dom = Dominating(w, w.nfq[t]);
-    auto dom_s = Dominating(s, s.nfq[t]);
-    dom.insert(dom.end(), dom_s.begin(), dom_s.end());
-    md += fmt::format("| {} | {} / {} | {:+.1f} / {:+.1f} % | {} / {} | {:+.1f} / {:+.1f} % | {} |\n", kTradeoffs[t],
-                      Pct(w.EnergySavings(w.nfq[t])), Pct(s.EnergySavings(s.nfq[t])), kPaper[t].energy_pct[0],
-                      kPaper[t].energy_pct[1], Pct(w.ComfortSavings(w.nfq[t])), Pct(s.ComfortSavings(s.nfq[t])),
-                      kPaper[t].comfort_pct[0], kPaper[t].comfort_pct[1], dom.empty() ? "none" : fmt::format("{}", fmt::join(dom, ", ")));
+  md += "## Learning performance\n\n| controller | tradeoff | retrains (w / s) | paper | MSATD (w / s) | paper |\n|---|---|---|---|---|---|\n";
+  for (const char* name : {"nfq-paper", "nfq"}) {
+    const bool paper = std::string(name) == "nfq-paper";
+    const auto& wr = paper ? w.nfq : w.product;
+    const auto& sr = paper ? s.nfq : s.product;
+    for (size_t t = 0; t < 3; ++t)
+      md += fmt::format("| {} | {} | {} / {} | {:.0f} / {:.0f} | {:.4f} / {:.4f} | {:.4f} / {:.4f} |\n", name, kTradeoffs[t],
+                        wr[t]->result.total.retrains, sr[t]->result.total.retrains, kPaper[t].retrains[0],
+                        kPaper[t].retrains[1], wr[t]->result.total.msatd, sr[t]->result.total.msatd, kPaper[t].msatd[0],
+                        kPaper[t].msatd[1]);
+  }
+  md += "\n## Control performance\n\n| controller | tradeoff | energy savings (w / s) | paper | comfort savings (w / s) | paper | RBCs better in both |\n|---|---|---|---|---|---|---|\n";
+  for (const char* name : {"nfq-paper", "nfq"}) {
+    const bool paper = std::string(name) == "nfq-paper";
+    const auto& wr = paper ? w.nfq : w.product;
+    const auto& sr = paper ? s.nfq : s.product;
+    for (size_t t = 0; t < 3; ++t) {
+      auto dom = Dominating(w, wr[t]);
+      auto dom_s = Dominating(s, sr[t]);
+      dom.insert(dom.end(), dom_s.begin(), dom_s.end());
+      md += fmt::format("| {} | {} | {} / {} | {:+.1f} / {:+.1f} % | {} / {} | {:+.1f} / {:+.1f} % | {} |\n", name, kTradeoffs[t],
+                        Pct(w.EnergySavings(wr[t])), Pct(s.EnergySavings(sr[t])), kPaper[t].energy_pct[0],
+                        kPaper[t].energy_pct[1], Pct(w.ComfortSavings(wr[t])), Pct(s.ComfortSavings(sr[t])),
+                        kPaper[t].comfort_pct[0], kPaper[t].comfort_pct[1], dom.empty() ? "none" : fmt::format("{}", fmt::join(dom, ", ")));
+    }
   }
   md += "\n## Against the oracle (MPC that knows the model and the weather, same actions and cost)\n\n"
         "The trade-off gain is tr x energy savings + (1 - tr) x comfort savings, the objective each "
         "controller was given; the share is the learning controller's gain over the oracle's.\n\n"
-        "| tradeoff | oracle energy savings (w / s) | oracle comfort savings (w / s) | NFQ trade-off gain (w / s) | oracle trade-off gain (w / s) | NFQ share of the oracle's gain (w / s) |\n|---|---|---|---|---|---|\n";
+        "| tradeoff | oracle energy savings (w / s) | oracle comfort savings (w / s) | oracle trade-off gain (w / s) | nfq-paper share (w / s) | nfq share (w / s) |\n|---|---|---|---|---|---|\n";
   for (size_t t = 0; t < 3; ++t) {
     const double tr = kTradeoffs[t];
     md += fmt::format("| {} | {} / {} | {} / {} | {} / {} | {} / {} | {} / {} |\n", tr, Pct(w.EnergySavings(w.oracle[t])),
                       Pct(s.EnergySavings(s.oracle[t])), Pct(w.ComfortSavings(w.oracle[t])), Pct(s.ComfortSavings(s.oracle[t])),
-                      Pct(w.TradeoffGain(w.nfq[t], tr)), Pct(s.TradeoffGain(s.nfq[t], tr)),
                       Pct(w.TradeoffGain(w.oracle[t], tr)), Pct(s.TradeoffGain(s.oracle[t], tr)),
                       Pct(Share(w.TradeoffGain(w.nfq[t], tr), w.TradeoffGain(w.oracle[t], tr))),
-                      Pct(Share(s.TradeoffGain(s.nfq[t], tr), s.TradeoffGain(s.oracle[t], tr))));
+                      Pct(Share(s.TradeoffGain(s.nfq[t], tr), s.TradeoffGain(s.oracle[t], tr))),
+                      Pct(Share(w.TradeoffGain(w.product[t], tr), w.TradeoffGain(w.oracle[t], tr))),
+                      Pct(Share(s.TradeoffGain(s.product[t], tr), s.TradeoffGain(s.oracle[t], tr))));
   }
   md += "\n## Every controller\n\n| season | controller | energy kWh | kWh/m2 | mean abs PMV | share abs PMV > 0.5 | > 0.75 | discomfort K h | retrains | terminal events |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (Season season : kSeasons) {
