@@ -1,4 +1,5 @@
 #include "edge_agent/agent_config.h"
+#include "core/control/learning_digest.h"
 
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,26 @@ TEST(AgentConfig, TheExampleLoadsAndValidates) {
   EXPECT_EQ(c.trainer, TrainerMode::kRemote);
   EXPECT_EQ(c.controller.bounds.max_c, 27.0);
   EXPECT_TRUE(ValidateAgentConfig(c).ok());
+}
+
+// The example documents the product's controller: loading it changes none of nfq's settings.
+TEST(AgentConfig, TheExampleIsTheNfqPreset) {
+  AgentConfig c;
+  ASSERT_TRUE(LoadAgentConfig(PLUGTHERM_EDGE_EXAMPLE, c).ok());
+  const control::ControllerConfig nfq = control::PresetConfig(control::ControllerVariant::kNfq);
+  EXPECT_EQ(control::LearningConfigDigest(c.controller), control::LearningConfigDigest(nfq));
+  EXPECT_EQ(c.controller.variant, nfq.variant);
+  EXPECT_EQ(c.controller.exploration.sigma, nfq.exploration.sigma);
+  EXPECT_EQ(c.controller.comfort_guard, nfq.comfort_guard);
+  EXPECT_EQ(c.controller.guard_band, nfq.guard_band);
+  EXPECT_EQ(c.controller.guard_hold_periods, nfq.guard_hold_periods);
+  EXPECT_EQ(c.controller.decide_every_periods, nfq.decide_every_periods);
+  EXPECT_EQ(c.controller.prior_days, nfq.prior_days);
+  EXPECT_EQ(c.controller.prior_exponent, nfq.prior_exponent);
+  EXPECT_EQ(c.controller.prior_is_default, nfq.prior_is_default);
+  EXPECT_EQ(c.controller.switch_margin, nfq.switch_margin);
+  EXPECT_EQ(c.controller.radiant_sensor, nfq.radiant_sensor);
+  EXPECT_EQ(c.controller.retrain_on_terminal, nfq.retrain_on_terminal);
 }
 
 TEST(AgentConfig, NetworkShapeFromEncodingAndHiddenUnits) {

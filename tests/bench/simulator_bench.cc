@@ -1,6 +1,7 @@
 // plugtherm-bench, simulator part:
 //   BM_YearOfRbcSteps   one zone, a whole year of 10-minute steps under a fixed set-point
-//   BM_SeasonNfq        a 90-day winter on athens_office with the learning controller (tr 0.5)
+//   BM_SeasonNfq        a 90-day winter on athens_office with the product's learning controller (tr 0.5)
+//   BM_SeasonNfqPaper   the same with the paper's controller
 //   BM_SeasonOracle     the same season under the MPC oracle
 #include <benchmark/benchmark.h>
 
@@ -54,14 +55,17 @@ void RunSeason(benchmark::State& state, const char* controller) {
     o.weather = &a.weather;
     o.season = experiment::Season::kWinter;
     o.controller = *controllers::ParseControllerSpec(controller);
+    o.config = control::PresetConfig(o.controller.variant);
     o.config.tradeoff = 0.5;
     auto r = experiment::RunSeason(o);
     benchmark::DoNotOptimize(r);
   }
 }
 void BM_SeasonNfq(benchmark::State& state) { RunSeason(state, "nfq"); }
+void BM_SeasonNfqPaper(benchmark::State& state) { RunSeason(state, "nfq-paper"); }
 void BM_SeasonOracle(benchmark::State& state) { RunSeason(state, "oracle"); }
 BENCHMARK(BM_SeasonNfq)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_SeasonNfqPaper)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_SeasonOracle)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
