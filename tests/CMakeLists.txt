@@ -59,9 +59,14 @@ add_test(NAME integration.lockstep_equality COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=171
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_equality -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 # A non-default network: the trainer must read it from --controller-config too, or it refuses.
+# With a one-day prior, nfq's learned policy decides from the second day.
 add_test(NAME integration.lockstep_network COMMAND ${CMAKE_COMMAND}
-  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=177 -DDAYS=2 "-DCONTROLLER_TOML=hidden_units = [6, 6]"
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=177 -DDAYS=3 "-DCONTROLLER_TOML=hidden_units = [6, 6]|prior_days = 1"
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_network -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
+# The paper's controller, distributed, is the in-process one too.
+add_test(NAME integration.lockstep_paper COMMAND ${CMAKE_COMMAND}
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=178 -DDAYS=2 -DCONTROLLER=nfq-paper
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_paper -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 add_test(NAME integration.trainer_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_trainer_kill 172 trainer)
 add_test(NAME integration.agent_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
@@ -78,7 +83,7 @@ add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc)
 target_link_libraries(plugtherm-edge-tests PRIVATE plugtherm_edge GTest::gtest_main)
 target_compile_definitions(plugtherm-edge-tests PRIVATE PLUGTHERM_EDGE_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.example.toml")
 gtest_discover_tests(plugtherm-edge-tests DISCOVERY_TIMEOUT 60)
-set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.trainer_kill integration.agent_kill
+set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.trainer_kill integration.agent_kill
   PROPERTIES RUN_SERIAL TRUE)
 add_test(NAME integration.dashboard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/dashboard.sh
   $<TARGET_FILE:plugtherm-sim> $<TARGET_FILE:plugtherm-dash> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_dashboard 175)

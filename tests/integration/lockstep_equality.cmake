@@ -1,17 +1,22 @@
 # The same scenario in-process and distributed (trainer + one plugtherm-edge per zone over DDS,
 # lockstep) with the same seed gives the same KPIs, bit for bit, and the trainer service answered
 # every retrain (the agents' local fallback gives the same bits, so equal KPIs alone prove
-# nothing about the trainer). -DCONTROLLER_TOML="..." runs both with those controller keys.
+# nothing about the trainer). -DCONTROLLER_TOML="..." runs both with those controller keys
+# ("|" separates lines), -DCONTROLLER=nfq-paper the paper's controller.
 set(B ${DATA}/buildings/athens_office.toml)
 set(W ${DATA}/weather/GRC_Athens.167160_IWEC.epw)
 if(NOT DEFINED DAYS)
   set(DAYS 3)
 endif()
+if(NOT DEFINED CONTROLLER)
+  set(CONTROLLER nfq)
+endif()
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
-set(ARGS run --building ${B} --weather ${W} --season summer --controller nfq --tradeoff 0.5 --seed 3 --zones 2 --days ${DAYS})
+set(ARGS run --building ${B} --weather ${W} --season summer --controller ${CONTROLLER} --tradeoff 0.5 --seed 3 --zones 2 --days ${DAYS})
 if(DEFINED CONTROLLER_TOML)
-  file(WRITE ${OUT}/controller.toml "${CONTROLLER_TOML}\n")
+  string(REPLACE "|" "\n" toml "${CONTROLLER_TOML}")
+  file(WRITE ${OUT}/controller.toml "${toml}\n")
   list(APPEND ARGS --controller-config ${OUT}/controller.toml)
 endif()
 execute_process(COMMAND ${SIM} ${ARGS} --json ${OUT}/inproc.json RESULT_VARIABLE rc ERROR_VARIABLE err)
