@@ -37,14 +37,35 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   return c;
 }
 
+namespace {
+
+// One range rule: a value and the closed interval it must lie in (NaN never does).
+struct Range {
+  const char* name;
+  double value, lo, hi;
+};
+
+Status CheckRanges(std::initializer_list<Range> ranges) {
+  for (const Range& r : ranges)
+    if (!(r.value >= r.lo && r.value <= r.hi))
+      return Status::InvalidArgument(fmt::format("{} = {} outside {}..{}", r.name, r.value, r.lo, r.hi));
+  return Status::Ok();
+}
+
+double D(int v) { return static_cast<double>(v); }
+
+}  // namespace
+
 Status ValidateNfqConfig(const learning::NfqConfig& nfq) {
   if (!(nfq.gamma >= 0 && nfq.gamma < 1)) return Status::InvalidArgument("gamma must be in [0, 1)");
   if (nfq.iterations < 1 || nfq.epochs < 1)
     return Status::InvalidArgument("nfq_iterations and nfq_epochs must be at least 1");
   if (!(nfq.weight_decay >= 0 && nfq.weight_decay < 1))
     return Status::InvalidArgument(fmt::format("weight_decay {} outside [0, 1)", nfq.weight_decay));
-  if (!std::isfinite(nfq.terminal_q)) return Status::InvalidArgument("terminal_q must be finite");
-  return Status::Ok();
+  // Upper bounds keep a typo from hanging a retrain (1e9 epochs) on a Pi.
+  return CheckRanges({{"nfq_iterations", D(nfq.iterations), 1, 1000},
+                      {"nfq_epochs", D(nfq.epochs), 1, 10000},
+                      {"terminal_q", nfq.terminal_q, -100, 100}});
 }
 
 Status ValidateControllerConfig(const ControllerConfig& c) {
@@ -55,22 +76,38 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
     return Status::InvalidArgument(fmt::format(
         "network must have {} inputs and 3 outputs, or {} inputs (features and action) and 1 output", FeatureCount(c.features),
         FeatureCount(c.features) + 1));
-  if (!(c.comfort_penalty >= 0 && c.comfort_penalty <= 100))
-    return Status::InvalidArgument(fmt::format("comfort_penalty {} outside 0..100", c.comfort_penalty));
-  if (!(c.guard_band >= 0 && c.guard_band <= c.comfort_limit))
-    return Status::InvalidArgument(fmt::format("guard_band {} outside 0..comfort_limit", c.guard_band));
-  if (c.guard_hold_periods < 0 || c.guard_hold_periods > 1000)
-    return Status::InvalidArgument(fmt::format("guard_hold_periods {} outside 0..1000", c.guard_hold_periods));
-  if (c.decide_every_periods < 1 || c.decide_every_periods > 144)
-    return Status::InvalidArgument(fmt::format("decide_every_periods {} outside 1..144", c.decide_every_periods));
-  if (c.prior_days < 0 || c.prior_days > 3650)
-    return Status::InvalidArgument(fmt::format("prior_days {} outside 0..3650", c.prior_days));
-  if (!(c.prior_deadband > 0 && c.prior_deadband <= 1))
-    return Status::InvalidArgument(fmt::format("prior_deadband {} outside (0, 1]", c.prior_deadband));
-  if (!(c.prior_exponent >= 0.1 && c.prior_exponent <= 10))
-    return Status::InvalidArgument(fmt::format("prior_exponent {} outside 0.1..10", c.prior_exponent));
-  if (!(c.switch_margin >= 0 && c.switch_margin <= 10))
-    return Status::InvalidArgument(fmt::format("switch_margin {} outside 0..10", c.switch_margin));
+  if (c.network.hidden.size() > 8) return Status::InvalidArgument("hidden_units: at most 8 hidden layers");
+  for (int units : c.network.hidden)
+    if (units < 1 || units > 256) return Status::InvalidArgument(fmt::format("hidden_units: {} units outside 1..256", units));
+  const ComfortAssumptions& a = c.comfort;
+  if (Status s = CheckRanges({
+          {"setpoint_min_c", c.bounds.min_c, 5, 35},
+          {"setpoint_max_c", c.bounds.max_c, 5, 35},
+          {"initial_setpoint_c", c.initial_setpoint_c, c.bounds.min_c, c.bounds.max_c},
+          {"comfort_limit", c.comfort_limit, 0.05, 3},
+          {"period_s", D(c.period_s), 60, 3600},
+          {"occupied_from_hour", D(c.occupied_from_hour), 0, 23},
+          {"occupied_until_hour", D(c.occupied_until_hour), D(c.occupied_from_hour) + 1, 24},
+          {"min_transitions_to_train", D(c.min_transitions_to_train), 1, 100000},
+          {"metabolic_rate_met", a.metabolic_rate_met, 0.8, 4},
+          {"air_speed_m_s", a.air_speed_m_s, 0, 1},
+          {"clothing_winter_clo", a.clothing_winter_clo, 0, 2},
+          {"clothing_summer_clo", a.clothing_summer_clo, 0, 2},
+          {"summer_first_month", D(a.summer_first_month), 1, 12},
+          {"summer_last_month", D(a.summer_last_month), 1, 12},
+          {"exploration_sigma", c.exploration.sigma, 1e-3, 100},
+          {"exploration_floor", c.exploration.floor, 0, 1},
+          {"comfort_penalty", c.comfort_penalty, 0, 100},
+          {"guard_band", c.guard_band, 0, c.comfort_limit},
+          {"guard_hold_periods", D(c.guard_hold_periods), 0, 1000},
+          {"decide_every_periods", D(c.decide_every_periods), 1, 144},
+          {"prior_days", D(c.prior_days), 0, 3650},
+          {"prior_deadband", c.prior_deadband, 0.01, 1},
+          {"prior_exponent", c.prior_exponent, 0.1, 10},
+          {"switch_margin", c.switch_margin, 0, 10},
+      });
+      !s.ok())
+    return s;
   return ValidateNfqConfig(c.nfq);
 }
 

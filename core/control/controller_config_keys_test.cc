@@ -43,6 +43,38 @@ TEST(ControllerConfigKeys, ValuesNoControllerCanRunWithAreNamed) {
   EXPECT_NE(s.message().find("gamma"), std::string::npos) << s.message();
 }
 
+// Values a controller would run with and produce garbage (or hang) on: refused by name, for
+// either variant's preset.
+TEST(ControllerConfigKeys, ValuesOutsideTheirRangeAreNamed) {
+  for (const char* line : {"nfq_epochs = 1000000000", "metabolic_rate_met = 0.0", "clothing_summer_clo = -1.0",
+                           "exploration_floor = 2.0", "exploration_sigma = -0.1", "period_s = 0",
+                           "occupied_from_hour = 22\noccupied_until_hour = 8", "initial_setpoint_c = 30.0",
+                           "summer_last_month = 13", "prior_exponent = 0.0", "guard_band = 0.9", "hidden_units = [300]"}) {
+    for (ControllerVariant v : {ControllerVariant::kNfq, ControllerVariant::kNfqPaper}) {
+      auto c = ControllerConfigFor(v, Write(std::string(line) + "\n"));
+      ASSERT_FALSE(c.ok()) << line;
+      const std::string key = std::string(line).substr(0, std::string(line).find(' '));
+      const bool named = c.status().message().find(key) != std::string::npos ||
+                         c.status().message().find("occupied_until_hour") != std::string::npos;
+      EXPECT_TRUE(named) << line << ": " << c.status().message();
+    }
+  }
+}
+
+// The file's `controller` key picks the preset; asking for another variant is an error.
+TEST(ControllerConfigKeys, TheControllerKeyPicksThePreset) {
+  auto paper = ControllerConfigFor(ControllerVariant::kNfqPaper, Write("controller = \"nfq-paper\"\n"));
+  ASSERT_TRUE(paper.ok());
+  EXPECT_EQ(paper->nfq.gamma, 0.98);
+  auto mismatch = ControllerConfigFor(ControllerVariant::kNfq, Write("controller = \"nfq-paper\"\n"));
+  ASSERT_FALSE(mismatch.ok());
+  EXPECT_NE(mismatch.status().message().find("controller"), std::string::npos);
+  auto nfq = ControllerConfigFor(ControllerVariant::kNfq, "");
+  ASSERT_TRUE(nfq.ok());
+  EXPECT_TRUE(nfq->comfort_guard);
+  EXPECT_FALSE(ControllerConfigFor(ControllerVariant::kNfq, Write("controller = \"nfq9\"\n")).ok());
+}
+
 TEST(ControllerConfigKeys, SyntaxErrorNamesTheLine) {
   ControllerConfig c;
   auto s = LoadControllerConfig(Write("gamma = 0.9\nweight_decay = = 1\n"), c);
