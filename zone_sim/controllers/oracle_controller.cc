@@ -39,14 +39,14 @@ void OracleController::SeedScaler(const StepContext& ctx) {
   seeded_ = true;
 }
 
-OracleController::Path OracleController::SetpointPath(const StepContext& ctx, double target_c) const {
+OracleController::Path OracleController::Simulate(const StepContext& ctx, const Move& move) const {
   zone::Zone z = *ctx.zone;
   const auto& steps = ctx.drivers->steps;
   double setpoint = setpoint_c_, total = 0, first = NAN;
   const size_t end = std::min(steps.size(), static_cast<size_t>(ctx.step + horizon_));
   for (size_t i = static_cast<size_t>(ctx.step); i < end; ++i) {
     const bool occ = Occupied(steps[i].seconds_of_year);
-    if (occ) setpoint = config_.bounds.Clamp(StepToward(setpoint, target_c));
+    if (occ) setpoint = config_.bounds.Clamp(move(z, steps[i], setpoint));
     if (std::isnan(first)) first = setpoint;
     const auto cmd = occ ? zone::HvacCommand::Setpoint(setpoint) : zone::HvacCommand::Off();
     const auto r = z.Step(steps[i], ctx.drivers->dt_s, cmd, (*ctx.people)[i]);
@@ -55,25 +55,20 @@ OracleController::Path OracleController::SetpointPath(const StepContext& ctx, do
   return {total, first};
 }
 
+OracleController::Path OracleController::SetpointPath(const StepContext& ctx, double target_c) const {
+  return Simulate(ctx, [target_c](const zone::Zone&, const zone::DriverStep&, double setpoint) {
+    return StepToward(setpoint, target_c);
+  });
+}
+
 OracleController::Path OracleController::PmvPath(const StepContext& ctx, double target_pmv) const {
   constexpr double kDeadband = 0.1;
-  zone::Zone z = *ctx.zone;
-  const auto& steps = ctx.drivers->steps;
-  double setpoint = setpoint_c_, total = 0, first = NAN;
-  const size_t end = std::min(steps.size(), static_cast<size_t>(ctx.step + horizon_));
-  for (size_t i = static_cast<size_t>(ctx.step); i < end; ++i) {
-    const bool occ = Occupied(steps[i].seconds_of_year);
-    if (occ) {
-      auto pmv = config_.comfort.Pmv(z.air_c(), z.relative_humidity_pct(), z.mean_radiant_c(), MonthOf(steps[i].seconds_of_year));
-      if (pmv.ok() && *pmv < target_pmv - kDeadband) setpoint = config_.bounds.Clamp(setpoint + 1);
-      if (pmv.ok() && *pmv > target_pmv + kDeadband) setpoint = config_.bounds.Clamp(setpoint - 1);
-    }
-    if (std::isnan(first)) first = setpoint;
-    const auto cmd = occ ? zone::HvacCommand::Setpoint(setpoint) : zone::HvacCommand::Off();
-    const auto r = z.Step(steps[i], ctx.drivers->dt_s, cmd, (*ctx.people)[i]);
-    if (occ) total += cost_.Cost(r.electricity_kwh, AbsPmv(r, steps[i].seconds_of_year + ctx.drivers->dt_s));
-  }
-  return {total, first};
+  return Simulate(ctx, [&](const zone::Zone& z, const zone::DriverStep& step, double setpoint) {
+    auto pmv = config_.comfort.Pmv(z.air_c(), z.relative_humidity_pct(), z.mean_radiant_c(), MonthOf(step.seconds_of_year));
+    if (pmv.ok() && *pmv < target_pmv - kDeadband) return setpoint + 1;
+    if (pmv.ok() && *pmv > target_pmv + kDeadband) return setpoint - 1;
+    return setpoint;
+  });
 }
 
 ControllerCommand OracleController::Decide(const StepContext& ctx) {

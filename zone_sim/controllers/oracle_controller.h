@@ -9,6 +9,8 @@
 // learning online as the NFQ controller's does.
 #pragma once
 
+#include <functional>
+
 #include "core/control/controller_config.h"
 #include "core/control/cost_model.h"
 #include "zone_sim/controllers/zone_controller.h"
@@ -31,6 +33,9 @@ class OracleController final : public ZoneController {
     double cost;
     double first_setpoint_c;
   };
+  // The next set-point of a path, from the simulated zone before the step.
+  using Move = std::function<double(const zone::Zone&, const zone::DriverStep&, double setpoint_c)>;
+  Path Simulate(const StepContext& ctx, const Move& move) const;
   Path SetpointPath(const StepContext& ctx, double target_c) const;
   Path PmvPath(const StepContext& ctx, double target_pmv) const;
 
