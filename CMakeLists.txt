@@ -29,6 +29,10 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+# plugtherm/version.h: PLUGTHERM_VERSION for every program's --version (and the packages).
+configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/include/plugtherm/version.h @ONLY)
+include_directories(${CMAKE_BINARY_DIR}/include)
+
 add_subdirectory(core)
 add_subdirectory(zone_sim)
 add_subdirectory(edge_agent)

@@ -4,6 +4,7 @@
 
 #include "dashboard_cli/commands.h"
 #include "dashboard_cli/topic_tap.h"
+#include "plugtherm/version.h"
 
 namespace plugtherm::dash {
 
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   auto common = std::make_shared<CommonOptions>();
   common->domain_id = plugtherm::dds::DomainFromEnvironment(0);
   CLI::App app{"plugtherm-dash: the live plugtherm system (list, echo, hz, watch) and Transitions Books (book)"};
+  app.set_version_flag("--version", "plugtherm-dash " PLUGTHERM_VERSION);
   app.require_subcommand(1);
   app.add_option("--domain", common->domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   app.add_option("--profile", common->profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");

@@ -6,6 +6,7 @@
 
 #include "core/dds/dds_node.h"
 #include "edge_agent/edge_agent.h"
+#include "plugtherm/version.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   config.domain_id = plugtherm::dds::DomainFromEnvironment(0);
   std::string config_file, trainer, variant;
   CLI::App app{"plugtherm-edge: the learning thermostat's agent (one zone)"};
+  app.set_version_flag("--version", "plugtherm-edge " PLUGTHERM_VERSION);
   app.add_option("--config", config_file, "TOML configuration (deploy/config/edge.example.toml)");
   // Flags override the file: parse the file first, then the command line again.
   std::string zone;

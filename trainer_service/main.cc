@@ -6,6 +6,7 @@
 
 #include "core/control/controller_config_keys.h"
 #include "trainer_service/trainer_service.h"
+#include "plugtherm/version.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   plugtherm::trainer::TrainerConfig config;
   config.domain_id = plugtherm::dds::DomainFromEnvironment(0);
   CLI::App app{"plugtherm-trainer: stores transitions and retrains every zone's model"};
+  app.set_version_flag("--version", "plugtherm-trainer " PLUGTHERM_VERSION);
   app.add_option("--domain", config.domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   app.add_option("--profile", config.profile_file, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
   app.add_option("--state-dir", config.state_dir, "where book.sqlite and models.sqlite live");

@@ -7,9 +7,11 @@
 #include "zone_sim/cli/pmv_command.h"
 #include "zone_sim/cli/run_command.h"
 #include "zone_sim/cli/table1_command.h"
+#include "plugtherm/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"plugtherm-sim: zone simulator, experiments and comfort tools"};
+  app.set_version_flag("--version", "plugtherm-sim " PLUGTHERM_VERSION);
   app.require_subcommand(1);
   plugtherm::sim_cli::RegisterPmvCommand(app);
   plugtherm::sim_cli::RegisterLearnDemoCommand(app);

@@ -1,0 +1,11 @@
+# Every program answers --version with "<name> <project version>" and exit code 0.
+string(REPLACE "|" ";" PROGRAMS "${PROGRAMS}")
+foreach(program IN LISTS PROGRAMS)
+  execute_process(COMMAND ${program} --version RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  get_filename_component(name ${program} NAME)
+  string(STRIP "${out}" out)
+  if(NOT rc EQUAL 0 OR NOT out STREQUAL "${name} ${VERSION}")
+    message(FATAL_ERROR "${name} --version: exit ${rc}, printed '${out}' '${err}', expected '${name} ${VERSION}'")
+  endif()
+  message(STATUS "${out}")
+endforeach()
