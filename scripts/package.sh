@@ -1,0 +1,175 @@
+#!/usr/bin/env bash
+# Debian packages of plugtherm, made with dpkg-deb into dist/:
+#   scripts/package.sh edge      dist/plugtherm-edge_<version>_armel.deb from build-armel/
+#                                (scripts/build-pi.sh first): the Raspberry Pi Zero's package
+#   scripts/package.sh trainer   dist/plugtherm-trainer_<version>_amd64.deb from build/
+#                                (scripts/setup.sh first)
+# The version is the CMake project version (top CMakeLists.txt). Depends names Debian 12's
+# runtime packages of the libraries the programs load (readelf NEEDED), each with the minimum
+# version from that package's shlibs file. /etc/plugtherm/* are conffiles; state lives under
+# /var/lib/plugtherm; postinst makes the system user plugtherm and the directories, and does not
+# enable or start the service: that is for the user once /etc/plugtherm/edge.toml names the zone.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$PWD
+WHAT=${1:-edge}
+case $WHAT in
+  edge) ARCH=armel; BUILD_DIR=${BUILD_DIR:-build-armel}; PROGRAMS=(plugtherm-edge plugtherm-dash)
+        STRIP=arm-linux-gnueabi-strip; UNIT=plugtherm-edge
+        HINT="zone_id in /etc/plugtherm/edge.toml, the network interface in /etc/plugtherm/lan.xml" ;;
+  trainer) ARCH=amd64; BUILD_DIR=${BUILD_DIR:-build}; PROGRAMS=(plugtherm-trainer plugtherm-dash)
+        STRIP=strip; UNIT=plugtherm-trainer
+        HINT="the network interface in /etc/plugtherm/lan.xml" ;;
+  *) echo "usage: scripts/package.sh edge|trainer" >&2; exit 2 ;;
+esac
+PACKAGE=plugtherm-$WHAT
+CACHE=${PLUGTHERM_ARMEL_CACHE:-$ROOT/.cache/armel}
+
+VERSION=$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "$BUILD_DIR/CMakeCache.txt" 2>/dev/null || true)
+[[ -n $VERSION ]] || { echo "package: no $BUILD_DIR/CMakeCache.txt (build first)" >&2; exit 1; }
+for p in "${PROGRAMS[@]}"; do
+  [[ -x $BUILD_DIR/bin/$p ]] || { echo "package: no $BUILD_DIR/bin/$p (build first)" >&2; exit 1; }
+done
+
+# soname -> "package version debfile" for the armel sysroot's packages (made once per sysroot).
+armel_index() {
+  local index=$CACHE/soname-index
+  if [[ ! -f $index || $index -ot $CACHE/sysroot/.plugtherm-packages ]]; then
+    local name version deb
+    while read -r name version; do
+      name=${name%:armel}
+      deb=$(ls "$CACHE/apt/cache/archives/${name}_${version//:/%3a}_"*.deb)
+      dpkg-deb -c "$deb" | awk '{print $6}' | grep -E '/lib/.*\.so(\.|$)' | xargs -r -n1 basename |
+        sed "s|\$| $name $version $deb|"
+    done < "$CACHE/sysroot/.plugtherm-packages" > "$index.new"
+    mv "$index.new" "$index"
+  fi
+  echo "$index"
+}
+
+# The Depends entry for one soname, e.g. libfastrtps.so.2.9 -> libfastrtps2.9 (>= 2.9.1+ds).
+depends_for() {
+  local soname=$1 pkg version shlibs lib ver
+  if [[ $soname =~ ^(.*)\.so\.(.*)$ ]]; then lib=${BASH_REMATCH[1]}; ver=${BASH_REMATCH[2]}
+  elif [[ $soname =~ ^(.*)-([0-9.]+)\.so$ ]]; then lib=${BASH_REMATCH[1]}; ver=${BASH_REMATCH[2]}
+  else lib=$soname; ver=""; fi
+  if [[ $ARCH == armel ]]; then
+    local deb
+    read -r _ pkg version deb < <(grep -m1 "^$soname " "$(armel_index)") ||
+      { echo "package: no armel package has $soname" >&2; exit 1; }
+    shlibs=$(dpkg-deb -I "$deb" shlibs 2>/dev/null || true)
+  else
+    local path
+    path=$(ldconfig -p | awk -v s="$soname" '$1 == s && /x86-64/ {print $NF; exit}')
+    [[ -n $path ]] || { echo "package: $soname not found" >&2; exit 1; }
+    pkg=$(dpkg -S "$path" 2>/dev/null || dpkg -S "$(readlink -f "$path")") ; pkg=${pkg%%:*}
+    version=$(dpkg-query -W -f='${Version}' "$pkg:$ARCH" 2>/dev/null || dpkg-query -W -f='${Version}' "$pkg")
+    shlibs=$(cat "/var/lib/dpkg/info/$pkg:$ARCH.shlibs" "/var/lib/dpkg/info/$pkg.shlibs" 2>/dev/null || true)
+  fi
+  local line
+  line=$(awk -v l="$lib" -v v="$ver" '$1 == l && $2 == v && $0 !~ /^udeb:/ {$1 = ""; $2 = ""; sub(/^ +/, ""); print; exit}' <<< "$shlibs")
+  # No shlibs line, or one without a version (libstdc++6, libgcc-s1): at least what we built with.
+  [[ $line == *"("* ]] || line="$pkg (>= ${version%-*})"
+  echo "$line"
+}
+
+STAGE=$BUILD_DIR/pkg/$PACKAGE
+rm -rf "$STAGE"
+mkdir -p "$STAGE/DEBIAN" "$STAGE/usr/bin" "$STAGE/etc/plugtherm" "$STAGE/lib/systemd/system" \
+  "$STAGE/usr/share/doc/$PACKAGE"
+needed=()
+for p in "${PROGRAMS[@]}"; do
+  install -m 755 "$BUILD_DIR/bin/$p" "$STAGE/usr/bin/$p"
+  "$STRIP" --strip-unneeded "$STAGE/usr/bin/$p"
+  mapfile -t -O "${#needed[@]}" needed < <(readelf -d "$STAGE/usr/bin/$p" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
+done
+depends=()
+for soname in $(printf '%s\n' "${needed[@]}" | sort -u); do depends+=("$(depends_for "$soname")"); done
+DEPENDS=$(printf '%s\n' "${depends[@]}" | sort -u | paste -sd, | sed 's/,/, /g')
+
+# The unit as deploy/systemd has it, with the package's paths and its own system user.
+sed -e 's|/usr/local/bin/|/usr/bin/|' -e 's|^DynamicUser=yes|User=plugtherm\nGroup=plugtherm|' \
+  "deploy/systemd/$UNIT.service" > "$STAGE/lib/systemd/system/$UNIT.service"
+install -m 644 deploy/dds/*.xml "$STAGE/etc/plugtherm/"
+[[ $WHAT == edge ]] && install -m 644 deploy/config/edge.example.toml "$STAGE/etc/plugtherm/edge.toml"
+(cd "$STAGE" && find etc -type f | sort | sed 's|^|/|') > "$STAGE/DEBIAN/conffiles"
+cat > "$STAGE/usr/share/doc/$PACKAGE/README.Debian" <<DOC
+$PACKAGE $VERSION
+
+Configuration: /etc/plugtherm/ (conffiles). Set $HINT,
+then: systemctl enable --now $UNIT
+State (Transitions Book, model registry): /var/lib/plugtherm/$WHAT, owned by the user plugtherm.
+DOC
+
+cat > "$STAGE/DEBIAN/control" <<CTL
+Package: $PACKAGE
+Version: $VERSION
+Architecture: $ARCH
+Maintainer: plugtherm <plugtherm@localhost>
+Section: misc
+Priority: optional
+Depends: $DEPENDS, passwd
+Installed-Size: $(du -sk --exclude=DEBIAN "$STAGE" | cut -f1)
+Description: plugtherm $WHAT: learning thermostat ($UNIT and plugtherm-dash)
+ Neural Fitted Q-iteration on a small MLP sets the set-point every 10 minutes, with ISO 7730 PMV
+ as comfort; its processes talk over DDS (Fast DDS). This package holds $UNIT, its systemd
+ unit (not enabled on install), its configuration and the plugtherm-dash command-line dashboard.
+CTL
+cat > "$STAGE/DEBIAN/postinst" <<'SH'
+#!/bin/sh
+set -e
+if [ "$1" = configure ]; then
+  if ! getent passwd plugtherm > /dev/null; then
+    useradd --system --user-group --home-dir /var/lib/plugtherm --no-create-home \
+      --shell /usr/sbin/nologin --comment "plugtherm learning thermostat" plugtherm
+  fi
+  install -d -m 755 -o plugtherm -g plugtherm /var/lib/plugtherm
+  install -d -m 750 -o plugtherm -g plugtherm /var/lib/plugtherm/@WHAT@
+  if [ -d /run/systemd/system ]; then systemctl daemon-reload || true; fi
+  if [ -z "$2" ]; then
+    echo "@UNIT@ is installed but not enabled. Set @HINT@,"
+    echo "then: systemctl enable --now @UNIT@"
+  elif [ -d /run/systemd/system ] && systemctl -q is-active @UNIT@; then
+    systemctl restart @UNIT@ || true
+  fi
+fi
+SH
+cat > "$STAGE/DEBIAN/prerm" <<'SH'
+#!/bin/sh
+set -e
+if [ "$1" = remove ] && [ -d /run/systemd/system ]; then
+  systemctl stop @UNIT@ || true
+  systemctl disable @UNIT@ || true
+fi
+SH
+cat > "$STAGE/DEBIAN/postrm" <<'SH'
+#!/bin/sh
+set -e
+if [ "$1" = purge ]; then
+  rm -rf /var/lib/plugtherm/@WHAT@
+  rmdir /var/lib/plugtherm 2> /dev/null || true
+fi
+if [ -d /run/systemd/system ]; then systemctl daemon-reload || true; fi
+SH
+sed -i -e "s/@UNIT@/$UNIT/g" -e "s/@WHAT@/$WHAT/g" -e "s|@HINT@|$HINT|g" "$STAGE/DEBIAN/postinst" "$STAGE/DEBIAN/prerm" "$STAGE/DEBIAN/postrm"
+chmod 755 "$STAGE/DEBIAN/postinst" "$STAGE/DEBIAN/prerm" "$STAGE/DEBIAN/postrm"
+
+mkdir -p dist
+OUT=dist/${PACKAGE}_${VERSION}_${ARCH}.deb
+dpkg-deb --root-owner-group -Zxz -b "$STAGE" "$OUT" > /dev/null
+echo "package: $OUT ($(du -k "$OUT" | cut -f1) KiB; installed $(sed -n 's/^Installed-Size: //p' "$STAGE/DEBIAN/control") KiB)"
+echo "package: Depends: $DEPENDS, passwd"
+
+# Every dependency must resolve in Debian 12 for that architecture (an empty armel system through
+# build-pi.sh's private apt configuration; this machine's apt for amd64).
+apt_opts=()
+if [[ $ARCH == armel ]]; then
+  apt_opts=(-o APT::Architecture=armel -o APT::Architectures::=armel -o Dir::State="$CACHE/apt/state"
+    -o Dir::State::status="$CACHE/apt/state/status" -o Dir::Cache="$CACHE/apt/cache" -o Debug::NoLocking=1)
+fi
+if plan=$(apt-get "${apt_opts[@]}" -o APT::Install-Recommends=0 -s install "./$OUT" 2>&1) &&
+    grep -q "^Inst $PACKAGE " <<< "$plan"; then
+  echo "package: installable on Debian 12 $ARCH ($(grep -c '^Inst ' <<< "$plan") packages with its dependencies)"
+else
+  echo "package: $OUT does not resolve on Debian 12 $ARCH:"; echo "$plan" | tail -5; exit 1
+fi
