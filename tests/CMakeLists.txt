@@ -46,6 +46,9 @@ if(PLUGTHERM_BUILD_BENCH)
   add_dependencies(plugtherm-bench plugtherm-edge plugtherm-trainer)
   target_link_libraries(plugtherm-bench PRIVATE plugtherm_toy plugtherm_sim benchmark::benchmark)
   target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/zone_sim/data")
+  # The learning benchmarks alone (core only, no simulator, no DDS): what the Pi build measures.
+  add_executable(plugtherm-learning-bench bench/learning_bench.cc)
+  target_link_libraries(plugtherm-learning-bench PRIVATE plugtherm_core benchmark::benchmark)
 endif()
 
 add_test(NAME cli.sim_commands COMMAND ${CMAKE_COMMAND}
@@ -82,3 +85,14 @@ set_tests_properties(integration.lockstep_equality integration.lockstep_network 
 add_test(NAME integration.dashboard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/dashboard.sh
   $<TARGET_FILE:plugtherm-sim> $<TARGET_FILE:plugtherm-dash> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_dashboard 175)
 set_tests_properties(integration.dashboard PROPERTIES RUN_SERIAL TRUE)
+
+# The Raspberry Pi Zero build (scripts/build-pi.sh, into build-armel/): its unit tests and
+# --help under qemu-arm-static -cpu arm1176. Skipped, with the reason, when there is no such build.
+if(NOT CMAKE_CROSSCOMPILING)
+  set(PLUGTHERM_ARMEL_BUILD_DIR "${PROJECT_SOURCE_DIR}/build-armel" CACHE PATH "the armel cross build that armel.qemu_unit_tests runs")
+  add_test(NAME armel.qemu_unit_tests COMMAND ${CMAKE_COMMAND} -E env BUILD_DIR=${PLUGTHERM_ARMEL_BUILD_DIR}
+    ${PROJECT_SOURCE_DIR}/scripts/test-pi.sh)
+  set_tests_properties(armel.qemu_unit_tests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500)
+endif()
+add_test(NAME cli.version COMMAND ${CMAKE_COMMAND} -DPROGRAMS=$<TARGET_FILE:plugtherm-edge>|$<TARGET_FILE:plugtherm-dash>|$<TARGET_FILE:plugtherm-trainer>|$<TARGET_FILE:plugtherm-sim>
+  -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/version_test.cmake)
