@@ -25,7 +25,9 @@ set(CMAKE_C_COMPILER arm-linux-gnueabi-gcc)
 set(CMAKE_CXX_COMPILER arm-linux-gnueabi-g++)
 set(CMAKE_LIBRARY_ARCHITECTURE arm-linux-gnueabi)
 # ARM1176JZF-S: ARMv6 with VFPv2. softfp keeps Debian armel's calling convention.
-set(PLUGTHERM_ARMV6_FLAGS "-march=armv6kz -mtune=arm1176jzf-s -mfpu=vfp -mfloat-abi=softfp")
+# -Wno-psabi: GCC notes that GCC 7.1 changed how some arguments are passed on ARM (only news for
+# code mixed with objects from GCC < 7; Debian 12 armel is all GCC 12).
+set(PLUGTHERM_ARMV6_FLAGS "-march=armv6kz -mtune=arm1176jzf-s -mfpu=vfp -mfloat-abi=softfp -Wno-psabi")
 set(CMAKE_C_FLAGS_INIT "${PLUGTHERM_ARMV6_FLAGS}")
 set(CMAKE_CXX_FLAGS_INIT "${PLUGTHERM_ARMV6_FLAGS}")
 
