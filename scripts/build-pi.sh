@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Cross-builds plugtherm for the Raspberry Pi Zero / Zero W / Pi 1 (ARMv6, Debian armel) into
-# build-armel/: plugtherm-edge, plugtherm-dash and the core unit tests (plugtherm-unit-tests).
+# build-armel/: plugtherm-edge, plugtherm-dash, the core unit tests (plugtherm-unit-tests) and
+# the learning benchmarks (plugtherm-learning-bench).
 #   scripts/build-pi.sh              host tools (apt-get, once), the armel sysroot (once), the build
 #   scripts/build-pi.sh --sysroot    only the host tools and the sysroot
 # The sysroot is .cache/armel/sysroot: Debian armel packages fetched with a private apt
@@ -23,7 +24,7 @@ HOST_PACKAGES=(g++-arm-linux-gnueabi binutils-arm-linux-gnueabi qemu-user-static
 # from the cross compiler's own packages (libc6-dev-armel-cross, libstdc++-12-dev-armel-cross).
 SYSROOT_PACKAGES=(libfastrtps-dev libfastcdr-dev libsqlite3-dev libeigen3-dev libfmt-dev
   libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libgtest-dev zlib1g-dev libncurses-dev
-  libstdc++6)
+  libbenchmark-dev libstdc++6)
 
 install_host_tools() {
   local missing=() p
@@ -90,12 +91,13 @@ install_host_tools
 make_sysroot
 [[ ${1:-} == --sysroot ]] && exit 0
 
-if [[ ! -f $BUILD_DIR/build.ninja ]]; then
-  "${NICE[@]}" cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_TOOLCHAIN_FILE="$ROOT/deploy/pi/armel-toolchain.cmake" -DPLUGTHERM_ARMEL_SYSROOT="$SYSROOT" \
-    -DPLUGTHERM_BUILD_BENCH=OFF ${CMAKE_ARGS:-}
-fi
-"${NICE[@]}" cmake --build "$BUILD_DIR" --target plugtherm-edge plugtherm-dash plugtherm-unit-tests
+mkdir -p "$BUILD_DIR"
+"${NICE[@]}" cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_TOOLCHAIN_FILE="$ROOT/deploy/pi/armel-toolchain.cmake" -DPLUGTHERM_ARMEL_SYSROOT="$SYSROOT" \
+  -DPLUGTHERM_BUILD_TESTS=ON -DPLUGTHERM_BUILD_BENCH=ON ${CMAKE_ARGS:-} > "$BUILD_DIR/configure.log" ||
+  { cat "$BUILD_DIR/configure.log"; exit 1; }
+"${NICE[@]}" cmake --build "$BUILD_DIR" --target plugtherm-edge plugtherm-dash plugtherm-unit-tests \
+  plugtherm-learning-bench
 
 # The edge agent must not carry the simulator (zone_sim/: plugtherm::zone, ::thermal, ::sim ...).
 if arm-linux-gnueabi-nm -C "$BUILD_DIR/bin/plugtherm-edge" |
@@ -103,5 +105,8 @@ if arm-linux-gnueabi-nm -C "$BUILD_DIR/bin/plugtherm-edge" |
   echo "build-pi: plugtherm-edge links simulator code" >&2
   exit 1
 fi
-file "$BUILD_DIR/bin/plugtherm-edge" "$BUILD_DIR/bin/plugtherm-dash" | sed "s|$ROOT/||"
+for b in plugtherm-edge plugtherm-dash plugtherm-unit-tests; do
+  echo "build-pi: $BUILD_DIR/bin/$b: $(du -k "$BUILD_DIR/bin/$b" | cut -f1) KiB," \
+    "$(arm-linux-gnueabi-readelf -A "$BUILD_DIR/bin/$b" | awk '/Tag_CPU_arch:|Tag_FP_arch:/ {printf "%s ", $2}')"
+done
 echo "build-pi: done; scripts/test-pi.sh runs the tests under qemu-arm-static -cpu arm1176"
