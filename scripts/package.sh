@@ -16,10 +16,10 @@ WHAT=${1:-edge}
 case $WHAT in
   edge) ARCH=armel; BUILD_DIR=${BUILD_DIR:-build-armel}; PROGRAMS=(plugtherm-edge plugtherm-dash)
         STRIP=arm-linux-gnueabi-strip; UNIT=plugtherm-edge
-        HINT="zone_id in /etc/plugtherm/edge.toml, the network interface in /etc/plugtherm/lan.xml" ;;
+        HINT="zone_id in /etc/plugtherm/edge.toml, the machine's LAN address in /etc/plugtherm/lan.xml (for 192.0.2.10)" ;;
   trainer) ARCH=amd64; BUILD_DIR=${BUILD_DIR:-build}; PROGRAMS=(plugtherm-trainer plugtherm-dash)
         STRIP=strip; UNIT=plugtherm-trainer
-        HINT="the network interface in /etc/plugtherm/lan.xml" ;;
+        HINT="the machine's LAN address in /etc/plugtherm/lan.xml (for 192.0.2.10)" ;;
   *) echo "usage: scripts/package.sh edge|trainer" >&2; exit 2 ;;
 esac
 PACKAGE=plugtherm-$WHAT
