@@ -85,7 +85,7 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
           {"setpoint_max_c", c.bounds.max_c, 5, 35},
           {"initial_setpoint_c", c.initial_setpoint_c, c.bounds.min_c, c.bounds.max_c},
           {"comfort_limit", c.comfort_limit, 0.05, 3},
-          {"period_s", D(c.period_s), 60, 3600},
+          {"period_s", D(c.period_s), 1, 3600},
           {"occupied_from_hour", D(c.occupied_from_hour), 0, 23},
           {"occupied_until_hour", D(c.occupied_until_hour), D(c.occupied_from_hour) + 1, 24},
           {"min_transitions_to_train", D(c.min_transitions_to_train), 1, 100000},
