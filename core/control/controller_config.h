@@ -77,7 +77,9 @@ struct ControllerConfig {
   // set-point up and down step after step.
   double switch_margin = 0;
   // The thermostat has a globe (mean radiant) sensor, so PMV uses the measured radiant
-  // temperature. Without it PMV takes the radiant temperature as the air's, and in the Athens
+  // temperature: the simulator then passes its zone's radiant temperature in the Observation.
+  // A real agent uses a radiant reading whenever its sensors send one, and the air temperature
+  // when they do not, whatever this says. Without it PMV takes the radiant temperature as the air's, and in the Athens
   // office the walls run 1.4 K warmer than the air in summer and 1.2 K colder in winter
   // (medians), so the controller settles where it feels neutral and the occupants do not.
   bool radiant_sensor = false;
