@@ -212,6 +212,37 @@ std::optional<Action> DecisionCycle::GuardAction(double pmv, uint8_t allowed) co
   return Allows(allowed, toward_comfort) ? toward_comfort : Action::kKeep;
 }
 
+uint8_t DecisionCycle::PolicyActions(double pmv, LocalSeconds now) const {
+  uint8_t allowed = AllowedActions(config_, setpoint_c_);
+  auto forbid = [&allowed](Action a) { allowed = static_cast<uint8_t>(allowed & ~(1u << static_cast<int>(a))); };
+  if (config_.comfort_guard && std::fabs(pmv) > config_.comfort_limit - config_.guard_band) forbid(AwayFromComfort(pmv));
+  if (now < guard_hold_until_) forbid(guard_away_);
+  return allowed;
+}
+
+Action DecisionCycle::ChooseAction(const learning::QValues& q, double pmv, bool terminal, LocalSeconds now,
+                                   SetpointSource& source) {
+  if (terminal && !config_.comfort_guard) {
+    ++stats_.failsafe_actions;
+    return FailsafeAction(pmv);
+  }
+  // The guard may take any move within the bounds.
+  if (const auto guard = GuardAction(pmv, AllowedActions(config_, setpoint_c_))) {
+    ++stats_.failsafe_actions;
+    if (*guard != Action::kKeep) {
+      guard_away_ = AwayFromComfort(pmv);
+      guard_hold_until_ = now + static_cast<int64_t>(config_.guard_hold_periods) * config_.period_s;
+    }
+    return *guard;
+  }
+  const uint8_t allowed = PolicyActions(pmv, now);
+  source = SetpointSource::kPolicy;
+  if (InPriorPeriod(now)) return PriorMove(pmv, now, allowed);
+  if (!PolicyDecidesAt(now)) return Action::kKeep;
+  const Action fallback = config_.prior_is_default ? PriorMove(pmv, now, allowed) : Action::kKeep;
+  return ChooseGreedyOrExplore(q, allowed, fallback, source);
+}
+
 Decision DecisionCycle::Step(const Observation& obs) {
   const LocalSeconds now = clock_->Now();
   const bool occupied = Occupied(now);
@@ -253,35 +284,7 @@ Decision DecisionCycle::Step(const Observation& obs) {
   if (!occupied) return d;
 
   SetpointSource source = SetpointSource::kFailsafe;
-  // The guard may take any move within the bounds; the policy and the prior also not one
-  // away from comfort near the limit or during the guard's hold.
-  const uint8_t within_bounds = AllowedActions(config_, setpoint_c_);
-  uint8_t allowed = within_bounds;
-  auto forbid = [&allowed](Action a) { allowed = static_cast<uint8_t>(allowed & ~(1u << static_cast<int>(a))); };
-  if (config_.comfort_guard && std::fabs(d.pmv) > config_.comfort_limit - config_.guard_band)
-    forbid(d.pmv > 0 ? Action::kIncrease : Action::kDecrease);
-  if (now < guard_hold_until_) forbid(guard_away_);
-  Action action;
-  if (terminal && !config_.comfort_guard) {
-    action = FailsafeAction(d.pmv);
-    ++stats_.failsafe_actions;
-  } else if (const auto guard = GuardAction(d.pmv, within_bounds)) {
-    action = *guard;
-    ++stats_.failsafe_actions;
-    if (action != Action::kKeep) {
-      guard_away_ = action == Action::kIncrease ? Action::kDecrease : Action::kIncrease;
-      guard_hold_until_ = now + static_cast<int64_t>(config_.guard_hold_periods) * config_.period_s;
-    }
-  } else if (InPriorPeriod(now)) {
-    action = PriorMove(d.pmv, now, allowed);
-    source = SetpointSource::kPolicy;
-  } else if (!PolicyDecidesAt(now)) {
-    action = Action::kKeep;
-    source = SetpointSource::kPolicy;
-  } else {
-    const Action fallback = config_.prior_is_default ? PriorMove(d.pmv, now, allowed) : Action::kKeep;
-    action = ChooseGreedyOrExplore(q, allowed, fallback, source);
-  }
+  const Action action = ChooseAction(q, d.pmv, terminal, now, source);
   setpoint_c_ = ApplyAction(setpoint_c_, action, config_.bounds);
   pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_};
   ++stats_.decisions;

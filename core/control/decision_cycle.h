@@ -122,6 +122,11 @@ class DecisionCycle {
                     const Observation& obs, Decision& d);
   // Refits the model to the whole book; false when there is too little data yet.
   bool Retrain();
+  // This step's move: the failsafe (nfq-paper) or the guard, else the prior or the policy.
+  Action ChooseAction(const learning::QValues& q, double pmv, bool terminal, LocalSeconds now, SetpointSource& source);
+  // The moves the policy and the prior may take: within the bounds, and none away from comfort
+  // near the limit or during the guard's hold.
+  uint8_t PolicyActions(double pmv, LocalSeconds now) const;
   // `fallback`: the action kept unless another is better by more than switch_margin.
   Action ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, Action fallback, SetpointSource& source);
   // The comfort guard's move when |PMV| is past the limit, or nothing when it need not act.

@@ -33,5 +33,7 @@ inline bool IsTerminal(double pmv_before, double pmv_after, double comfort_limit
 
 // Paper section 4: too warm -> 1 C down, otherwise 1 C up.
 inline Action FailsafeAction(double pmv) { return pmv > 0 ? Action::kDecrease : Action::kIncrease; }
+// The opposite move: further from comfort.
+inline Action AwayFromComfort(double pmv) { return pmv > 0 ? Action::kIncrease : Action::kDecrease; }
 
 }  // namespace plugtherm::control
