@@ -1,4 +1,5 @@
 #include "core/control/decision_cycle.h"
+#include "core/control/cycle_fixture_test.h"
 
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -16,20 +17,7 @@ Observation Comfortable() {
   return o;
 }
 
-struct Fixture {
-  ManualClock clock{FromCivil(2021, 1, 4, 6, 0)};
-  std::unique_ptr<DecisionCycle> cycle;
-  explicit Fixture(ControllerConfig cfg = {}, storage::TransitionsBook* book = nullptr) {
-    auto c = DecisionCycle::Create(cfg, "z1", book, &clock);
-    EXPECT_TRUE(c.ok()) << c.status().ToString();
-    cycle = std::move(c).value();
-  }
-  Decision Step(const Observation& o) {
-    Decision d = cycle->Step(o);
-    clock.Advance(600);
-    return d;
-  }
-};
+using Fixture = CycleFixture;
 
 TEST(DecisionCycle, RecordsOneTransitionPerOccupiedStep) {
   Fixture f;

@@ -2,6 +2,7 @@
 // comfort guard and its hold, the prior, decisions every few periods, features and masks.
 #include <gtest/gtest.h>
 
+#include "core/control/cycle_fixture_test.h"
 #include "core/control/decision_cycle.h"
 #include "core/control/training_set.h"
 
@@ -19,20 +20,7 @@ Observation At(double indoor_c, double radiant_c) {
   return o;
 }
 
-struct Cycle {
-  ManualClock clock{FromCivil(2021, 1, 4, 6, 0)};
-  std::unique_ptr<DecisionCycle> cycle;
-  explicit Cycle(ControllerConfig cfg) {
-    auto c = DecisionCycle::Create(std::move(cfg), "z1", nullptr, &clock);
-    EXPECT_TRUE(c.ok()) << c.status().ToString();
-    cycle = std::move(c).value();
-  }
-  Decision Step(const Observation& o) {
-    Decision d = cycle->Step(o);
-    clock.Advance(600);
-    return d;
-  }
-};
+using Cycle = CycleFixture;
 
 ControllerConfig Nfq(double tradeoff) {
   ControllerConfig c = PresetConfig(ControllerVariant::kNfq);
