@@ -12,6 +12,7 @@ PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libncurses-dev gnuplot-nox tmux procps iproute2 nftables
   libmosquitto-dev mosquitto mosquitto-clients
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()

@@ -118,6 +118,11 @@ Result<fdds::ContentFilteredTopic*> Node::FilterFor(fdds::Topic* topic, const st
 
 Result<fdds::Topic*> Node::TopicFor(const std::string& name, fdds::TopicDataType* type) {
   fdds::TypeSupport support(type);
+  // Other vendors: Fast DDS 2.9 announces TYPE_INFORMATION (pid 0x75) in a form XTypes 1.3 does
+  // not define, and Cyclone DDS 0.10 drops every endpoint that carries it (cyclonedds issue 1583),
+  // so no sample would flow. Without it, endpoints match by type name; content filters still read
+  // fields through the registered TypeObjects. Checked by tests/interop (docs/interop.md).
+  support->auto_fill_type_information(false);
   for (fdds::Topic* t : topics_)
     if (t->get_name() == name) return t;
   if (participant_->find_type(support.get_type_name()) == nullptr &&
