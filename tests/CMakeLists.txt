@@ -193,3 +193,5 @@ add_test(NAME cli.version COMMAND ${CMAKE_COMMAND} -DPROGRAMS=$<TARGET_FILE:plug
 add_test(NAME cli.bad_values COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:plugtherm-sim> -DEDGE=$<TARGET_FILE:plugtherm-edge>
   -DDASH=$<TARGET_FILE:plugtherm-dash> -DDATA=${PROJECT_SOURCE_DIR}/zone_sim/data -DDOMAIN=183
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bad_values -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_values_test.cmake)
+# Cyclone DDS 0.10 against live plugtherm processes: every topic, both directions (domains 200, 201).
+add_subdirectory(interop)

@@ -3,14 +3,16 @@
      machine, as they run without a profile (core/dds/dds_node.cc: UDP on 127.0.0.1 only, no
      multicast, unicast discovery to participant slots 0..95).
      Use: CYCLONEDDS_URI=file://$PWD/deploy/dds/cyclonedds.xml your_cyclone_program
-     On a LAN (deploy/dds/lan.xml), put the host's LAN address in NetworkInterfaceAddress and one
+     On a LAN (deploy/dds/lan.xml), put the host's LAN address in NetworkInterface and one
      Peer per plugtherm host. docs/interop.md has the whole story. -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain id="any">
     <General>
       <!-- plugtherm's loopback transport listens on 127.0.0.1 only: an interface elsewhere would
            announce locators no plugtherm process reads. -->
-      <NetworkInterfaceAddress>127.0.0.1</NetworkInterfaceAddress>
+      <Interfaces>
+        <NetworkInterface address="127.0.0.1"/>
+      </Interfaces>
       <!-- Loopback has no multicast on Linux, and plugtherm does not use it: discovery is by
            unicast to the peers below. -->
       <AllowMulticast>false</AllowMulticast>
