@@ -11,9 +11,9 @@
  *     BookWatermark, TrainRefusal and ModelUpdate. WIDTHS (e.g. 4,10,10,3) is the trainer's
  *     network, for the base model sent with a request.
  *   cyclone_probe house DOMAIN SECONDS ZONE...
- *     Listens to a distributed plugtherm-sim run: every ZoneState, Setpoint and AgentStatus of
- *     the zones, each status's readings equal to its step's state and its set-point to the
- *     step's Setpoint.
+ *     Listens to a distributed plugtherm-sim run (until it goes quiet): every ZoneState,
+ *     Setpoint and AgentStatus of the zones, each status's readings equal to its step's state
+ *     and its set-point to the step's Setpoint.
  *
  * Exits 0 when every check passed, 1 naming the first that failed. Participants are configured
  * by CYCLONEDDS_URI (deploy/dds/cyclonedds.xml). */
@@ -559,14 +559,21 @@ static int RunTrainer(Node* n, const char* zone, const char* other, const char* 
 
 /* ---- house: a listener to a distributed plugtherm-sim run ---- */
 
+#define HOUSE_STEPS (92 * 144 + 2) /* a season of 10-minute steps */
+
+typedef struct {
+  plugtherm_msg_ZoneState state;
+  double setpoint;
+  bool have_state, have_setpoint;
+} HouseStep;
+
 typedef struct {
   char* const* zones;
   int count;
-  plugtherm_msg_ZoneState states[8][MAX_STEPS * 4];  /* per zone, by step */
-  bool have_state[8][MAX_STEPS * 4];
-  double setpoint[8][MAX_STEPS * 4];
-  bool have_setpoint[8][MAX_STEPS * 4];
+  HouseStep* steps[8];
+  int64_t first_state[8]; /* the first step seen: earlier answers came before we matched */
   int n_states, n_setpoints, n_statuses, n_statuses_checked;
+  dds_time_t last_sample;
 } House;
 
 static int HouseZone(const House* h, const char* zone) {
@@ -576,22 +583,24 @@ static int HouseZone(const House* h, const char* zone) {
   return -1;
 }
 
-static int64_t HouseStep(int64_t step) {
-  CHECK(step >= 0 && step < MAX_STEPS * 4, "step %lld beyond what the probe keeps", (long long)step);
-  return step;
+static HouseStep* At(House* h, int z, int64_t step) {
+  CHECK(step >= 0 && step < HOUSE_STEPS, "step %lld of %s: beyond a season", (long long)step, h->zones[z]);
+  h->last_sample = Now();
+  return &h->steps[z][step];
 }
 
 static void OnHouseState(const void* p, void* ctx) {
   const plugtherm_msg_ZoneState* s = p;
   House* h = ctx;
   const int z = HouseZone(h, s->zone_id);
-  const int64_t k = HouseStep(s->step);
+  HouseStep* at = At(h, z, s->step);
   CHECK(s->time_s > 0 && isfinite(s->indoor_c) && isfinite(s->outdoor_c) && s->energy_kwh >= 0,
-        "ZoneState %s step %lld: time %lld indoor %g outdoor %g energy %g", s->zone_id, (long long)k, (long long)s->time_s,
-        s->indoor_c, s->outdoor_c, s->energy_kwh);
-  h->states[z][k] = *s;
-  h->states[z][k].zone_id = NULL;
-  h->have_state[z][k] = true;
+        "ZoneState %s step %lld: time %lld indoor %g outdoor %g energy %g", s->zone_id, (long long)s->step,
+        (long long)s->time_s, s->indoor_c, s->outdoor_c, s->energy_kwh);
+  if (h->first_state[z] < 0) h->first_state[z] = s->step;
+  at->state = *s;
+  at->state.zone_id = NULL;
+  at->have_state = true;
   ++h->n_states;
 }
 
@@ -599,57 +608,55 @@ static void OnHouseSetpoint(const void* p, void* ctx) {
   const plugtherm_msg_Setpoint* sp = p;
   House* h = ctx;
   const int z = HouseZone(h, sp->zone_id);
-  const int64_t k = HouseStep(sp->step);
-  CHECK(h->have_state[z][k], "Setpoint %s step %lld before its ZoneState", sp->zone_id, (long long)k);
-  CHECK(sp->setpoint_c >= 10 && sp->setpoint_c <= 35 && sp->source <= 4, "Setpoint %s step %lld: %g C source %u", sp->zone_id,
-        (long long)k, sp->setpoint_c, sp->source);
-  h->setpoint[z][k] = sp->setpoint_c;
-  h->have_setpoint[z][k] = true;
+  HouseStep* at = At(h, z, sp->step);
   ++h->n_setpoints;
+  CHECK(sp->setpoint_c >= 10 && sp->setpoint_c <= 35 && sp->source <= 4, "Setpoint %s step %lld: %g C source %u",
+        sp->zone_id, (long long)sp->step, sp->setpoint_c, sp->source);
+  if (h->first_state[z] < 0 || sp->step < h->first_state[z]) return;
+  /* The simulator writes a step's state before any agent can answer it. */
+  CHECK(at->have_state, "Setpoint %s step %lld before its ZoneState", sp->zone_id, (long long)sp->step);
+  at->setpoint = sp->setpoint_c;
+  at->have_setpoint = true;
 }
 
 static void OnHouseStatus(const void* p, void* ctx) {
   const plugtherm_msg_AgentStatus* st = p;
   House* h = ctx;
   const int z = HouseZone(h, st->zone_id);
-  const int64_t k = HouseStep(st->step);
+  const HouseStep* at = At(h, z, st->step);
   ++h->n_statuses;
-  if (!h->have_state[z][k]) return;  /* a latched status of an earlier run's step */
-  const plugtherm_msg_ZoneState* s = &h->states[z][k];
-  CHECK(st->indoor_c == s->indoor_c && st->indoor_rh_pct == s->indoor_rh_pct,
-        "AgentStatus %s step %lld: indoor %.17g C %.17g %%, its ZoneState %.17g C %.17g %%", st->zone_id, (long long)k,
-        st->indoor_c, st->indoor_rh_pct, s->indoor_c, s->indoor_rh_pct);
-  if (h->have_setpoint[z][k])
-    CHECK(st->setpoint_c == h->setpoint[z][k], "AgentStatus %s step %lld: set-point %.17g, its Setpoint %.17g", st->zone_id,
-          (long long)k, st->setpoint_c, h->setpoint[z][k]);
+  if (!at->have_state) return; /* latched from before we matched, or its state was overwritten unsent */
+  CHECK(st->indoor_c == at->state.indoor_c && st->indoor_rh_pct == at->state.indoor_rh_pct,
+        "AgentStatus %s step %lld: indoor %.17g C %.17g %%, its ZoneState %.17g C %.17g %%", st->zone_id,
+        (long long)st->step, st->indoor_c, st->indoor_rh_pct, at->state.indoor_c, at->state.indoor_rh_pct);
+  if (at->have_setpoint)
+    CHECK(st->setpoint_c == at->setpoint, "AgentStatus %s step %lld: set-point %.17g, its Setpoint %.17g", st->zone_id,
+          (long long)st->step, st->setpoint_c, at->setpoint);
   ++h->n_statuses_checked;
 }
 
+/* Listens until `seconds` pass, or for 3 s after the last sample (the run is over). */
 static int RunHouse(Node* n, double seconds, char* const* zones, int count) {
-  CHECK(count >= 1 && count <= 8, "house: 1..8 zones");
-  static House h;
-  h.zones = zones;
-  h.count = count;
+  CHECK(count >= 1 && count <= 8 && seconds > 0, "house: 1..8 zones, a positive time");
+  House h = {zones, count, {NULL}, {-1, -1, -1, -1, -1, -1, -1, -1}, 0, 0, 0, 0, 0};
+  for (int z = 0; z < count; ++z) h.steps[z] = calloc(HOUSE_STEPS, sizeof(HouseStep));
   dds_entity_t states = Reader(n, &plugtherm_msg_ZoneState_desc, "plugtherm/zone_state", kLatestState);
   dds_entity_t setpoints = Reader(n, &plugtherm_msg_Setpoint_desc, "plugtherm/setpoint", kCommand);
   dds_entity_t statuses = Reader(n, &plugtherm_msg_AgentStatus_desc, "plugtherm/agent_status", kLatched);
   const dds_time_t deadline = Now() + (dds_duration_t)(seconds * 1e9);
-  while (Now() < deadline) {
+  while (Now() < deadline && (h.last_sample == 0 || Now() - h.last_sample < DDS_SECS(3))) {
     dds_sleepfor(DDS_MSECS(5));
     /* States first: a Setpoint or status taken in the same round then finds its step's state. */
     TakeAll(states, OnHouseState, &h);
     TakeAll(setpoints, OnHouseSetpoint, &h);
     TakeAll(statuses, OnHouseStatus, &h);
   }
-  CHECK(h.n_states > 0 && h.n_setpoints > 0 && h.n_statuses_checked > 0,
-        "house: %d states, %d setpoints, %d statuses checked in %.0f s", h.n_states, h.n_setpoints, h.n_statuses_checked, seconds);
-  for (int z = 0; z < count; ++z) {
-    int seen = 0;
-    for (int k = 0; k < MAX_STEPS * 4; ++k) seen += h.have_state[z][k];
-    CHECK(seen > 0, "house: no ZoneState of %s", zones[z]);
-  }
+  for (int z = 0; z < count; ++z) CHECK(h.first_state[z] >= 0, "house: no ZoneState of %s", zones[z]);
+  CHECK(h.n_setpoints > 0 && h.n_statuses_checked > 0, "house: %d states, %d setpoints, %d statuses checked", h.n_states,
+        h.n_setpoints, h.n_statuses_checked);
   printf("cyclone_probe: house: %d states, %d setpoints, %d statuses (%d checked against their state and set-point)\n",
          h.n_states, h.n_setpoints, h.n_statuses, h.n_statuses_checked);
+  for (int z = 0; z < count; ++z) free(h.steps[z]);
   return 0;
 }
 

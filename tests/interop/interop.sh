@@ -46,9 +46,12 @@ case $MODE in
   house)
     "$SIM" run --building "$SRC/zone_sim/data/buildings/athens_office.toml" \
       --weather "$SRC/zone_sim/data/weather/GRC_Athens.167160_IWEC.epw" --season summer --controller nfq --zones 2 \
-      --days 2 --json "$OUT/run.json" --distributed --domain "$DOMAIN" --state-dir "$OUT/state" 2> "$OUT/sim.log" & pids+=($!)
-    "$PROBE" house "$DOMAIN" 15 zone0 zone1 > "$OUT/probe.log" 2>&1 || fail "the Cyclone probe"
+      --days 2 --json "$OUT/run.json" --distributed --domain "$DOMAIN" --state-dir "$OUT/state" 2> "$OUT/sim.log" &
+    sim=$!
+    pids+=($sim)
+    "$PROBE" house "$DOMAIN" 120 zone0 zone1 > "$OUT/probe.log" 2>&1 || fail "the Cyclone probe"
     cat "$OUT/probe.log"
+    wait "$sim" || fail "the distributed run beside the Cyclone reader"
     ;;
   *) echo "interop.sh: unknown mode $MODE"; exit 2 ;;
 esac
