@@ -198,6 +198,7 @@ typedef struct {
   const char* other;
   dds_entity_t states, marks, refusals, models;        /* written by us */
   dds_entity_t setpoints, statuses, transitions, requests;  /* read */
+  dds_entity_t waitset;      /* wakes on a sample of any of them */
   plugtherm_msg_ZoneState written[MAX_STEPS + 2];
   int64_t step;              /* the step whose answer we wait for */
   bool answered;             /* its Setpoint came */
@@ -205,6 +206,7 @@ typedef struct {
   int setpoint_source_of[MAX_STEPS + 2];
   bool have_setpoint[MAX_STEPS + 2];
   int64_t last_seq;          /* the highest transition seen */
+  int64_t step_time_of[MAX_STEPS + 2]; /* per seq */
   int64_t resend_from;       /* after a watermark: transitions from here come again */
   int resent;
   int requests_seen;
@@ -271,26 +273,34 @@ static bool SameReadings(const double v[4], const plugtherm_msg_ZoneState* s) {
   return v[0] == s->outdoor_c && v[1] == s->solar_w_m2 && v[2] == s->indoor_rh_pct && v[3] == s->indoor_c;
 }
 
+/* A transition's readings are those written at its step and the next; its energy the next's. */
+static void CheckTransitionValues(const plugtherm_msg_Transition* t, const Edge* e) {
+  const int64_t j = (t->step_time_s - kStart) / 600;
+  CHECK(j >= 1 && j < e->step && kStart + 600 * j == t->step_time_s, "Transition %lld at %lld, no step of ours",
+        (long long)t->seq, (long long)t->step_time_s);
+  CHECK(SameReadings(t->state, &e->written[j]), "Transition %lld: state differs from step %lld's readings", (long long)t->seq,
+        (long long)j);
+  CHECK(SameReadings(t->next_state, &e->written[j + 1]), "Transition %lld: next_state differs from step %lld's readings",
+        (long long)t->seq, (long long)(j + 1));
+  CHECK(t->energy_kwh == e->written[j + 1].energy_kwh, "Transition %lld: energy %.17g, step %lld wrote %.17g",
+        (long long)t->seq, t->energy_kwh, (long long)(j + 1), e->written[j + 1].energy_kwh);
+  CHECK(t->action <= 2 && isfinite(t->pmv) && isfinite(t->next_pmv), "Transition %lld: action %u pmv %g", (long long)t->seq,
+        t->action, t->pmv);
+}
+
 static void OnTransition(const void* p, void* ctx) {
   const plugtherm_msg_Transition* t = p;
   Edge* e = ctx;
   CHECK(strcmp(t->zone_id, e->zone) == 0, "a Transition of zone '%s'", t->zone_id);
-  if (t->seq <= e->last_seq) {  /* a resend the watermark asked for */
-    CHECK(t->seq >= e->resend_from, "Transition %lld again, not asked for", (long long)t->seq);
+  CheckTransitionValues(t, e);
+  if (t->seq <= e->last_seq) { /* a resend the watermark asked for: the same transition */
+    CHECK(e->resend_from > 0 && t->seq >= e->resend_from, "Transition %lld again, not asked for", (long long)t->seq);
+    CHECK(t->step_time_s == e->step_time_of[t->seq], "Transition %lld resent with another step time", (long long)t->seq);
     ++e->resent;
     return;
   }
   CHECK(t->seq == e->last_seq + 1, "Transition %lld after %lld: not contiguous", (long long)t->seq, (long long)e->last_seq);
-  const int64_t j = (t->step_time_s - kStart) / 600;
-  CHECK(j >= 1 && j < e->step && kStart + 600 * j == t->step_time_s, "Transition %lld at %lld, no step of ours",
-        (long long)t->seq, (long long)t->step_time_s);
-  CHECK(SameReadings(t->state, &e->written[j]), "Transition %lld: state differs from step %lld's readings", (long long)t->seq, (long long)j);
-  CHECK(SameReadings(t->next_state, &e->written[j + 1]), "Transition %lld: next_state differs from step %lld's readings",
-        (long long)t->seq, (long long)(j + 1));
-  CHECK(t->energy_kwh == e->written[j + 1].energy_kwh, "Transition %lld: energy %.17g, step %lld wrote %.17g", (long long)t->seq,
-        t->energy_kwh, (long long)(j + 1), e->written[j + 1].energy_kwh);
-  CHECK(t->action <= 2 && isfinite(t->pmv) && isfinite(t->next_pmv), "Transition %lld: action %u pmv %g", (long long)t->seq,
-        t->action, t->pmv);
+  e->step_time_of[t->seq] = t->step_time_s;
   e->last_seq = t->seq;
   ++e->transitions_checked;
 }
@@ -336,23 +346,31 @@ static void DrainEdge(Edge* e) {
   TakeAll(e->statuses, OnStatus, e);
 }
 
-/* Writes step `k`'s states (ours and the other zone's) until the agent answers it. */
-static void Step(Edge* e, int64_t k) {
+/* Writes step `k`'s states (the other zone's, then ours) until the agent answers ours; returns
+ * the round trip from the first write of ours to its Setpoint. */
+static dds_duration_t Step(Edge* e, int64_t k) {
   e->step = k;
   e->answered = false;
   e->written[k] = StateOf(e->zone, k, false);
   const plugtherm_msg_ZoneState other = StateOf(e->other, k, true);
-  const dds_time_t deadline = Now() + DDS_SECS(60);
+  const dds_time_t start = Now();
   while (!e->answered) {
-    CHECK(Now() < deadline, "no Setpoint for step %lld within 60 s", (long long)k);
-    Write(e->states, &e->written[k], "ZoneState");
+    CHECK(Now() - start < DDS_SECS(60), "no Setpoint for step %lld within 60 s", (long long)k);
     Write(e->states, &other, "ZoneState");
+    Write(e->states, &e->written[k], "ZoneState");
     /* An agent still matching misses a volatile state: write it again after a second. */
-    for (int i = 0; i < 100 && !e->answered; ++i) {
-      dds_sleepfor(DDS_MSECS(10));
+    const dds_time_t again = Now() + DDS_SECS(1);
+    while (!e->answered && Now() < again) {
+      dds_waitset_wait(e->waitset, NULL, 0, DDS_MSECS(100));
       DrainEdge(e);
     }
   }
+  return Now() - start;
+}
+
+static int CompareDurations(const void* a, const void* b) {
+  const dds_duration_t x = *(const dds_duration_t*)a, y = *(const dds_duration_t*)b;
+  return (x > y) - (x < y);
 }
 
 static void WriteWatermark(Edge* e, const char* zone, int64_t seq) {
@@ -382,9 +400,18 @@ static int RunEdge(Node* n, const char* zone, const char* other) {
   WaitForReader(e.marks, "plugtherm/book_watermark", 30);
   WaitForWriter(e.setpoints, "plugtherm/setpoint", 30);
   WaitForWriter(e.requests, "plugtherm/train_request", 30);
+  e.waitset = Ok(dds_create_waitset(n->participant), "waitset");
+  const dds_entity_t readers[4] = {e.setpoints, e.statuses, e.transitions, e.requests};
+  for (int i = 0; i < 4; ++i)
+    Ok(dds_waitset_attach(e.waitset, Ok(dds_create_readcondition(readers[i], DDS_ANY_STATE), "readcondition"), 0), "attach");
+  /* Round trips of the steps without a train request (a retrain is not the network's time). */
+  static dds_duration_t trips[MAX_STEPS];
+  int n_trips = 0;
   int64_t k = 1;
   for (; k <= MAX_STEPS && !EdgeDone(&e); ++k) {
-    Step(&e, k);
+    const int requests_before = e.requests_seen;
+    const dds_duration_t trip = Step(&e, k);
+    if (e.requests_seen == requests_before && k > 1) trips[n_trips++] = trip;
     if (k == 5) {  /* below zero: the agent refuses it and counts it; the other zone's never reaches it */
       WriteWatermark(&e, zone, -1);
       WriteWatermark(&e, other, -1);
@@ -404,6 +431,10 @@ static int RunEdge(Node* n, const char* zone, const char* other) {
          "requests (one refused, one answered: model version %llu installed)\n",
          zone, (long long)k - 1, e.n_setpoints, e.n_statuses, e.transitions_checked, e.resent, e.requests_seen,
          (unsigned long long)e.last_status.model_version);
+  CHECK(n_trips > 0, "no round trip measured");
+  qsort(trips, (size_t)n_trips, sizeof trips[0], CompareDurations);
+  printf("cyclone_probe: ZoneState (Cyclone) -> Setpoint (plugtherm-edge) round trip over %d steps: median %.0f us, "
+         "p99 %.0f us\n", n_trips, (double)trips[n_trips / 2] / 1e3, (double)trips[(n_trips * 99) / 100] / 1e3);
   return 0;
 }
 
