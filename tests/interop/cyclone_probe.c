@@ -96,25 +96,24 @@ static void Write(dds_entity_t w, const void* sample, const char* what) {
   if (rc < 0) Fail("write %s: %s", what, dds_strretcode(rc));
 }
 
-/* Waits until `w` has matched a plugtherm reader: the discovery across vendors under test. */
-static void WaitForReader(dds_entity_t w, const char* what, double seconds) {
-  const dds_time_t deadline = Now() + (dds_duration_t)(seconds * 1e9);
+static int32_t MatchedReaders(dds_entity_t w) {
   dds_publication_matched_status_t st;
-  do {
-    if (dds_get_publication_matched_status(w, &st) == 0 && st.current_count > 0) return;
-    dds_sleepfor(DDS_MSECS(10));
-  } while (Now() < deadline);
-  Fail("no plugtherm reader of %s matched within %.0f s", what, seconds);
+  return dds_get_publication_matched_status(w, &st) == 0 ? (int32_t)st.current_count : 0;
 }
 
-static void WaitForWriter(dds_entity_t r, const char* what, double seconds) {
-  const dds_time_t deadline = Now() + (dds_duration_t)(seconds * 1e9);
+static int32_t MatchedWriters(dds_entity_t r) {
   dds_subscription_matched_status_t st;
-  do {
-    if (dds_get_subscription_matched_status(r, &st) == 0 && st.current_count > 0) return;
+  return dds_get_subscription_matched_status(r, &st) == 0 ? (int32_t)st.current_count : 0;
+}
+
+/* Waits until `e` has matched a plugtherm endpoint: the discovery across vendors under test. */
+static void WaitForMatch(dds_entity_t e, int32_t (*matched)(dds_entity_t), const char* what, double seconds) {
+  const dds_time_t deadline = Now() + (dds_duration_t)(seconds * 1e9);
+  while (matched(e) == 0) {
+    CHECK(Now() < deadline, "no plugtherm %s of %s matched within %.0f s", matched == MatchedReaders ? "reader" : "writer",
+          what, seconds);
     dds_sleepfor(DDS_MSECS(10));
-  } while (Now() < deadline);
-  Fail("no plugtherm writer of %s matched within %.0f s", what, seconds);
+  }
 }
 
 /* Takes every waiting valid sample of `r` and hands each to `fn`. */
@@ -396,10 +395,12 @@ static int RunEdge(Node* n, const char* zone, const char* other) {
   e.statuses = Reader(n, &plugtherm_msg_AgentStatus_desc, "plugtherm/agent_status", kLatched);
   e.transitions = Reader(n, &plugtherm_msg_Transition_desc, "plugtherm/transition", kTrainingData);
   e.requests = Reader(n, &plugtherm_msg_TrainRequest_desc, "plugtherm/train_request", kRequest);
-  WaitForReader(e.states, "plugtherm/zone_state", 30);
-  WaitForReader(e.marks, "plugtherm/book_watermark", 30);
-  WaitForWriter(e.setpoints, "plugtherm/setpoint", 30);
-  WaitForWriter(e.requests, "plugtherm/train_request", 30);
+  WaitForMatch(e.states, MatchedReaders, "plugtherm/zone_state", 30);
+  WaitForMatch(e.marks, MatchedReaders, "plugtherm/book_watermark", 30);
+  WaitForMatch(e.refusals, MatchedReaders, "plugtherm/train_refusal", 30);  /* volatile: lost if unmatched */
+  WaitForMatch(e.models, MatchedReaders, "plugtherm/model_update", 30);
+  WaitForMatch(e.setpoints, MatchedWriters, "plugtherm/setpoint", 30);
+  WaitForMatch(e.requests, MatchedWriters, "plugtherm/train_request", 30);
   e.waitset = Ok(dds_create_waitset(n->participant), "waitset");
   const dds_entity_t readers[4] = {e.setpoints, e.statuses, e.transitions, e.requests};
   for (int i = 0; i < 4; ++i)
@@ -561,11 +562,11 @@ static int RunTrainer(Node* n, const char* zone, const char* other, const char* 
   dds_entity_t rd[3] = {Reader(n, &plugtherm_msg_BookWatermark_desc, "plugtherm/book_watermark", kLatched),
                         Reader(n, &plugtherm_msg_TrainRefusal_desc, "plugtherm/train_refusal", kRequest),
                         Reader(n, &plugtherm_msg_ModelUpdate_desc, "plugtherm/model_update", kLatched)};
-  WaitForReader(transitions, "plugtherm/transition", 30);
-  WaitForReader(requests, "plugtherm/train_request", 30);
-  WaitForWriter(rd[0], "plugtherm/book_watermark", 30);
-  WaitForWriter(rd[1], "plugtherm/train_refusal", 30);
-  WaitForWriter(rd[2], "plugtherm/model_update", 30);
+  WaitForMatch(transitions, MatchedReaders, "plugtherm/transition", 30);
+  WaitForMatch(requests, MatchedReaders, "plugtherm/train_request", 30);
+  WaitForMatch(rd[0], MatchedWriters, "plugtherm/book_watermark", 30);
+  WaitForMatch(rd[1], MatchedWriters, "plugtherm/train_refusal", 30);
+  WaitForMatch(rd[2], MatchedWriters, "plugtherm/model_update", 30);
   for (int z = 0; z < 2; ++z)
     for (int64_t seq = 1; seq <= t.sent[z]; ++seq) {
       const plugtherm_msg_Transition m = TransitionOf(t.zones[z], seq, z);
