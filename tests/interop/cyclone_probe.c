@@ -60,12 +60,14 @@ static dds_time_t Now(void) { return dds_time(); }
 
 typedef enum { kLatestState, kCommand, kTrainingData, kRequest, kLatched } Preset;
 
-static dds_qos_t* QosFor(Preset p) {
+static dds_qos_t* QosFor(Preset p, bool reader) {
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
   dds_qset_durability(q, p == kLatched ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
-  /* Keep all on this side, for every preset: the checks want every sample that arrives. */
-  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  /* Writers keep what plugtherm's keep (the latest per zone, every transition); readers keep
+   * all, since the checks want every sample that arrives. History is not matched on. */
+  if (reader || p == kTrainingData) dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  else dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
   return q;
 }
 
@@ -78,14 +80,14 @@ static dds_entity_t Topic(Node* n, const dds_topic_descriptor_t* d, const char* 
 }
 
 static dds_entity_t Writer(Node* n, const dds_topic_descriptor_t* d, const char* name, Preset p) {
-  dds_qos_t* q = QosFor(p);
+  dds_qos_t* q = QosFor(p, false);
   dds_entity_t w = Ok(dds_create_writer(n->participant, Topic(n, d, name), q, NULL), name);
   dds_delete_qos(q);
   return w;
 }
 
 static dds_entity_t Reader(Node* n, const dds_topic_descriptor_t* d, const char* name, Preset p) {
-  dds_qos_t* q = QosFor(p);
+  dds_qos_t* q = QosFor(p, true);
   dds_entity_t r = Ok(dds_create_reader(n->participant, Topic(n, d, name), q, NULL), name);
   dds_delete_qos(q);
   return r;
