@@ -604,8 +604,9 @@ typedef struct {
 typedef struct {
   char* const* zones;
   int count;
-  HouseStep* steps[8];
-  int64_t first_state[8]; /* the first step seen: earlier answers came before we matched */
+  HouseStep* steps[16];
+  int64_t first_state[16]; /* the first step seen */
+  int checked[16];         /* statuses equal to both their state and their Setpoint */
   int n_states, n_setpoints, n_statuses, n_statuses_checked;
   dds_time_t last_sample;
 } House;
@@ -646,9 +647,8 @@ static void OnHouseSetpoint(const void* p, void* ctx) {
   ++h->n_setpoints;
   CHECK(sp->setpoint_c >= 10 && sp->setpoint_c <= 35 && sp->source <= 4, "Setpoint %s step %lld: %g C source %u",
         sp->zone_id, (long long)sp->step, sp->setpoint_c, sp->source);
-  if (h->first_state[z] < 0 || sp->step < h->first_state[z]) return;
-  /* The simulator writes a step's state before any agent can answer it. */
-  CHECK(at->have_state, "Setpoint %s step %lld before its ZoneState", sp->zone_id, (long long)sp->step);
+  /* Writers keep the latest state per zone: a step's state may be overwritten before it reaches
+   * us, so a Setpoint may come alone. Its status is then checked against it alone. */
   at->setpoint = sp->setpoint_c;
   at->have_setpoint = true;
 }
@@ -659,20 +659,22 @@ static void OnHouseStatus(const void* p, void* ctx) {
   const int z = HouseZone(h, st->zone_id);
   const HouseStep* at = At(h, z, st->step);
   ++h->n_statuses;
+  if (at->have_setpoint)
+    CHECK(st->setpoint_c == at->setpoint, "AgentStatus %s step %lld: set-point %.17g, its Setpoint %.17g", st->zone_id,
+          (long long)st->step, st->setpoint_c, at->setpoint);
   if (!at->have_state) return; /* latched from before we matched, or its state was overwritten unsent */
   CHECK(st->indoor_c == at->state.indoor_c && st->indoor_rh_pct == at->state.indoor_rh_pct,
         "AgentStatus %s step %lld: indoor %.17g C %.17g %%, its ZoneState %.17g C %.17g %%", st->zone_id,
         (long long)st->step, st->indoor_c, st->indoor_rh_pct, at->state.indoor_c, at->state.indoor_rh_pct);
-  if (at->have_setpoint)
-    CHECK(st->setpoint_c == at->setpoint, "AgentStatus %s step %lld: set-point %.17g, its Setpoint %.17g", st->zone_id,
-          (long long)st->step, st->setpoint_c, at->setpoint);
+  if (at->have_setpoint) ++h->checked[z];
   ++h->n_statuses_checked;
 }
 
 /* Listens until `seconds` pass, or for 3 s after the last sample (the run is over). */
 static int RunHouse(Node* n, double seconds, char* const* zones, int count) {
-  CHECK(count >= 1 && count <= 8 && seconds > 0, "house: 1..8 zones, a positive time");
-  House h = {zones, count, {NULL}, {-1, -1, -1, -1, -1, -1, -1, -1}, 0, 0, 0, 0, 0};
+  CHECK(count >= 1 && count <= 16 && seconds > 0, "house: 1..16 zones, a positive time");
+  House h = {zones, count, {NULL}, {0}, {0}, 0, 0, 0, 0, 0};
+  for (int z = 0; z < count; ++z) h.first_state[z] = -1;
   for (int z = 0; z < count; ++z) h.steps[z] = calloc(HOUSE_STEPS, sizeof(HouseStep));
   dds_entity_t states = Reader(n, &plugtherm_msg_ZoneState_desc, "plugtherm/zone_state", kLatestState);
   dds_entity_t setpoints = Reader(n, &plugtherm_msg_Setpoint_desc, "plugtherm/setpoint", kCommand);
@@ -685,7 +687,9 @@ static int RunHouse(Node* n, double seconds, char* const* zones, int count) {
     TakeAll(setpoints, OnHouseSetpoint, &h);
     TakeAll(statuses, OnHouseStatus, &h);
   }
-  for (int z = 0; z < count; ++z) CHECK(h.first_state[z] >= 0, "house: no ZoneState of %s", zones[z]);
+  for (int z = 0; z < count; ++z)
+    CHECK(h.first_state[z] >= 0 && h.checked[z] > 0, "house: %s: %s", zones[z],
+          h.first_state[z] < 0 ? "no ZoneState" : "no status checked against both its state and its Setpoint");
   CHECK(h.n_setpoints > 0 && h.n_statuses_checked > 0, "house: %d states, %d setpoints, %d statuses checked", h.n_states,
         h.n_setpoints, h.n_statuses_checked);
   printf("cyclone_probe: house: %d states, %d setpoints, %d statuses (%d checked against their state and set-point)\n",

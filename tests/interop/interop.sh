@@ -5,7 +5,7 @@
 #   edge:    a plugtherm-edge with Cyclone as its house and trainer; two plugtherm-dash echo
 #            readers (one filtered to the agent's zone) of the states Cyclone writes for two zones.
 #   trainer: a plugtherm-trainer with Cyclone as the agent of two zones.
-#   house:   a distributed plugtherm-sim run with Cyclone listening to its states and answers.
+#   house:   a 12-zone distributed plugtherm-sim run with Cyclone listening to its states and answers.
 # Exits 77 (skipped) with the reason when the probe was not built (no Cyclone DDS).
 set -euo pipefail
 MODE=$1 DOMAIN=$2 OUT=$3 PROBE=$4 SRC=$5 EDGE=$6 TRAINER=$7 SIM=$8 DASH=$9
@@ -44,12 +44,19 @@ case $MODE in
     cat "$OUT/probe.log"
     ;;
   house)
+    # 12 zones: 14 Fast DDS participants hold indexes 0..13, beyond Cyclone's default
+    # MaxAutoParticipantIndex (9), which cyclonedds.xml raises.
+    zones=()
+    for z in $(seq 0 11); do zones+=("zone$z"); done
     "$SIM" run --building "$SRC/zone_sim/data/buildings/athens_office.toml" \
-      --weather "$SRC/zone_sim/data/weather/GRC_Athens.167160_IWEC.epw" --season summer --controller nfq --zones 2 \
+      --weather "$SRC/zone_sim/data/weather/GRC_Athens.167160_IWEC.epw" --season summer --controller nfq --zones 12 \
       --days 2 --json "$OUT/run.json" --distributed --domain "$DOMAIN" --state-dir "$OUT/state" 2> "$OUT/sim.log" &
     sim=$!
     pids+=($sim)
-    "$PROBE" house "$DOMAIN" 120 zone0 zone1 > "$OUT/probe.log" 2>&1 || fail "the Cyclone probe"
+    # Started once the run's participants hold their indexes, as a tool joining a running house.
+    for _ in $(seq 100); do [[ -e $OUT/state/zone11/book.sqlite ]] && break; sleep 0.1; done
+    sleep 1
+    "$PROBE" house "$DOMAIN" 120 "${zones[@]}" > "$OUT/probe.log" 2>&1 || fail "the Cyclone probe"
     cat "$OUT/probe.log"
     wait "$sim" || fail "the distributed run beside the Cyclone reader"
     ;;
