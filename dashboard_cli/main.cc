@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "core/dds/domain_flag.h"
 #include "core/util/zone_id.h"
 #include "dashboard_cli/commands.h"
 #include "dashboard_cli/topic_tap.h"
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
   CLI::App app{"plugtherm-dash: the live plugtherm system (list, echo, hz, watch) and Transitions Books (book)"};
   app.set_version_flag("--version", "plugtherm-dash " PLUGTHERM_VERSION);
   app.require_subcommand(1);
-  app.add_option("--domain", common->domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
+  app.add_option("--domain", common->domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(plugtherm::dds::kDomainIdFlag);
   app.add_option("--profile", common->profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
   RegisterList(app, common);
   RegisterEcho(app, common);

@@ -8,13 +8,12 @@
 namespace plugtherm::dash {
 namespace {
 
-template <typename T, typename PubSub>
-Result<std::function<std::vector<nlohmann::json>(std::chrono::milliseconds)>> Make(dds::Node& node, const TopicInfo& t,
-                                                                                   const std::string& zone) {
-  auto reader = zone.empty() ? node.MakeReader<T, PubSub>(t.dds_topic, t.qos) : node.MakeZoneReader<T, PubSub>(t.dds_topic, t.qos, zone);
+template <typename T>
+Result<PollFunction> OpenAs(dds::Node& node, const std::string& zone) {
+  auto reader = zone.empty() ? node.MakeReader<T>() : node.MakeZoneReader<T>(zone);
   if (!reader.ok()) return reader.status();
   auto r = std::make_shared<dds::Reader<T>>(*reader);
-  return std::function<std::vector<nlohmann::json>(std::chrono::milliseconds)>([r](std::chrono::milliseconds timeout) {
+  return PollFunction([r](std::chrono::milliseconds timeout) {
     std::vector<nlohmann::json> out;
     r->Wait(timeout);
     T sample;
@@ -26,16 +25,15 @@ Result<std::function<std::vector<nlohmann::json>(std::chrono::milliseconds)>> Ma
 }  // namespace
 
 const std::vector<TopicInfo>& Topics() {
-  static const std::vector<TopicInfo> topics = {
-      {"zone_state", dds::kZoneStateTopic, "plugtherm::msg::ZoneState", dds::QosPreset::kLatestState},
-      {"setpoint", dds::kSetpointTopic, "plugtherm::msg::Setpoint", dds::QosPreset::kCommand},
-      {"transition", dds::kTransitionTopic, "plugtherm::msg::Transition", dds::QosPreset::kTrainingData},
-      {"train_request", dds::kTrainRequestTopic, "plugtherm::msg::TrainRequest", dds::QosPreset::kRequest},
-      {"train_refusal", dds::kTrainRefusalTopic, "plugtherm::msg::TrainRefusal", dds::QosPreset::kRequest},
-      {"model_update", dds::kModelUpdateTopic, "plugtherm::msg::ModelUpdate", dds::QosPreset::kLatched},
-      {"agent_status", dds::kAgentStatusTopic, "plugtherm::msg::AgentStatus", dds::QosPreset::kLatched},
-      {"book_watermark", dds::kBookWatermarkTopic, "plugtherm::msg::BookWatermark", dds::QosPreset::kLatched},
-  };
+  static const std::vector<TopicInfo> topics = [] {
+    std::vector<TopicInfo> all;
+    dds::ForEachMessage([&all]<typename T>(std::type_identity<T>) {
+      using Traits = dds::TopicTraits<T>;
+      all.push_back({std::string(Traits::kShortName), std::string(Traits::kName), std::string(Traits::kType),
+                     Traits::kQos, &OpenAs<T>});
+    });
+    return all;
+  }();
   return topics;
 }
 
@@ -49,15 +47,7 @@ Result<TopicInfo> FindTopic(const std::string& name) {
 }
 
 Result<std::unique_ptr<TopicTap>> TopicTap::Open(dds::Node& node, const TopicInfo& t, const std::string& zone) {
-  Result<std::function<std::vector<nlohmann::json>(std::chrono::milliseconds)>> poll = Status::Internal("topic");
-  if (t.name == "zone_state") poll = Make<msg::ZoneState, msg::ZoneStatePubSubType>(node, t, zone);
-  else if (t.name == "setpoint") poll = Make<msg::Setpoint, msg::SetpointPubSubType>(node, t, zone);
-  else if (t.name == "transition") poll = Make<msg::Transition, msg::TransitionPubSubType>(node, t, zone);
-  else if (t.name == "train_request") poll = Make<msg::TrainRequest, msg::TrainRequestPubSubType>(node, t, zone);
-  else if (t.name == "train_refusal") poll = Make<msg::TrainRefusal, msg::TrainRefusalPubSubType>(node, t, zone);
-  else if (t.name == "model_update") poll = Make<msg::ModelUpdate, msg::ModelUpdatePubSubType>(node, t, zone);
-  else if (t.name == "agent_status") poll = Make<msg::AgentStatus, msg::AgentStatusPubSubType>(node, t, zone);
-  else if (t.name == "book_watermark") poll = Make<msg::BookWatermark, msg::BookWatermarkPubSubType>(node, t, zone);
+  auto poll = t.open(node, zone);
   if (!poll.ok()) return poll.status();
   std::unique_ptr<TopicTap> tap(new TopicTap());
   tap->poll_ = std::move(poll).value();

@@ -1,6 +1,5 @@
-// A reader on any plugtherm topic by its short name (zone_state, setpoint, transition,
-// train_request, model_update, agent_status, book_watermark) that yields samples as JSON,
-// optionally for one zone only.
+// A reader on any plugtherm topic by its short name (zone_state, setpoint, ...: the table of
+// core/dds/topics.h) that yields samples as JSON, optionally for one zone only.
 #pragma once
 
 #include <chrono>
@@ -15,11 +14,15 @@
 
 namespace plugtherm::dash {
 
+using PollFunction = std::function<std::vector<nlohmann::json>(std::chrono::milliseconds)>;
+
+// One row of dds::TopicTraits, and how to read its samples as JSON.
 struct TopicInfo {
   std::string name;       // short name
   std::string dds_topic;  // plugtherm/...
   std::string type;       // IDL type
   dds::QosPreset qos;
+  Result<PollFunction> (*open)(dds::Node& node, const std::string& zone);
 };
 
 const std::vector<TopicInfo>& Topics();
@@ -33,7 +36,7 @@ class TopicTap {
   std::vector<nlohmann::json> Poll(std::chrono::milliseconds timeout);
 
  private:
-  std::function<std::vector<nlohmann::json>(std::chrono::milliseconds)> poll_;
+  PollFunction poll_;
 };
 
 }  // namespace plugtherm::dash

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/control/controller_config_keys.h"
+#include "core/dds/domain.h"
 #include "core/util/range_check.h"
 #include "core/util/zone_id.h"
 #include "edge_agent/mqtt/mqtt_client.h"
@@ -34,7 +35,7 @@ Status LoadAgentConfig(const std::string& path, AgentConfig& c) {
 
 Status ValidateAgentConfig(const AgentConfig& c) {
   if (Status s = ValidateZoneId(c.zone_id); !s.ok()) return Status::InvalidArgument("edge: " + s.message());
-  if (Status s = CheckRanges({{"domain_id", static_cast<double>(c.domain_id), 0, 232},
+  if (Status s = CheckRanges({dds::DomainIdRange(c.domain_id),
                               {"remote_timeout_s", c.remote_timeout_s, 0.1, 3600},
                               {"stale_periods", static_cast<double>(c.stale_periods), 1, 1000}},
                              "edge");

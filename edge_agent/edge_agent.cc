@@ -115,7 +115,7 @@ class EdgeAgent::RemoteRetrainer final : public control::Retrainer {
     // Requests are volatile: one written before a trainer has matched is lost, and we would wait
     // out the whole timeout for nothing (a trainer that has just started, or restarted).
     agent_.requests_->WaitForReaders(1, timeout);
-    if (Status s = agent_.requests_->Write(ToMessage(r)); !s.ok()) {
+    if (Status s = agent_.requests_->Write(dds::ToMessage(r, agent_.digest_)); !s.ok()) {
       Log(agent_.config_, "train request not sent: " + s.message());
       return std::nullopt;
     }
@@ -134,19 +134,6 @@ class EdgeAgent::RemoteRetrainer final : public control::Retrainer {
     if (agent_.trainer_reachable_) Log(agent_.config_, "trainer did not answer in time; training locally");
     agent_.trainer_reachable_ = false;
     return std::nullopt;
-  }
-
-  msg::TrainRequest ToMessage(const control::RetrainRequest& r) const {
-    msg::TrainRequest m;
-    m.zone_id(r.zone_id);
-    m.request_id(r.request_id);
-    m.up_to_seq(r.up_to_seq);
-    m.tradeoff(r.tradeoff);
-    m.init_seed(r.init_seed);
-    m.base_version(r.base_version);
-    m.base_model(learning::EncodeQModel(r.base_model));
-    m.config_digest(agent_.digest_);
-    return m;
   }
 
   EdgeAgent& agent_;
@@ -174,14 +161,14 @@ Status EdgeAgent::Start() {
   if (!node.ok()) return node.status();
   node_ = std::move(node).value();
   const std::string& zone = config_.zone_id;
-  auto states = node_->MakeZoneReader<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState, zone);
-  auto models = node_->MakeZoneReader<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched, zone);
-  auto marks = node_->MakeZoneReader<msg::BookWatermark, msg::BookWatermarkPubSubType>(dds::kBookWatermarkTopic, dds::QosPreset::kLatched, zone);
-  auto setpoints = node_->MakeWriter<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand);
-  auto transitions = node_->MakeWriter<msg::Transition, msg::TransitionPubSubType>(dds::kTransitionTopic, dds::QosPreset::kTrainingData);
-  auto requests = node_->MakeWriter<msg::TrainRequest, msg::TrainRequestPubSubType>(dds::kTrainRequestTopic, dds::QosPreset::kRequest);
-  auto status = node_->MakeWriter<msg::AgentStatus, msg::AgentStatusPubSubType>(dds::kAgentStatusTopic, dds::QosPreset::kLatched);
-  auto refusals = node_->MakeZoneReader<msg::TrainRefusal, msg::TrainRefusalPubSubType>(dds::kTrainRefusalTopic, dds::QosPreset::kRequest, zone);
+  auto states = node_->MakeZoneReader<msg::ZoneState>(zone);
+  auto models = node_->MakeZoneReader<msg::ModelUpdate>(zone);
+  auto marks = node_->MakeZoneReader<msg::BookWatermark>(zone);
+  auto setpoints = node_->MakeWriter<msg::Setpoint>();
+  auto transitions = node_->MakeWriter<msg::Transition>();
+  auto requests = node_->MakeWriter<msg::TrainRequest>();
+  auto status = node_->MakeWriter<msg::AgentStatus>();
+  auto refusals = node_->MakeZoneReader<msg::TrainRefusal>(zone);
   for (const Status& s : {states.status(), models.status(), marks.status(), setpoints.status(), transitions.status(),
                           requests.status(), status.status(), refusals.status()})
     if (!s.ok()) return s;
@@ -480,13 +467,7 @@ void EdgeAgent::HandleState(const msg::ZoneState& state) {
 }
 
 void EdgeAgent::Answer(const msg::ZoneState& state, const control::Decision& d) {
-  msg::Setpoint sp;
-  sp.zone_id(config_.zone_id);
-  sp.step(state.step());
-  sp.setpoint_c(d.setpoint_c);
-  sp.hvac_on(d.hvac_on);
-  sp.source(static_cast<uint8_t>(d.source));
-  if (Status s = setpoints_->Write(sp); !s.ok()) Log(config_, "setpoint not sent: " + s.message());
+  if (Status s = setpoints_->Write(dds::ToSetpoint(config_.zone_id, state.step(), d)); !s.ok()) Log(config_, "setpoint not sent: " + s.message());
   PublishStatus(state, d);
 }
 
@@ -502,13 +483,7 @@ void EdgeAgent::HoldForStaleReadings() {
   hold.hvac_on = true;
   hold.source = control::SetpointSource::kHold;
   hold.epsilon = cycle_->epsilon();
-  msg::Setpoint sp;
-  sp.zone_id(config_.zone_id);
-  sp.step(last_state_.step());
-  sp.setpoint_c(hold.setpoint_c);
-  sp.hvac_on(true);
-  sp.source(static_cast<uint8_t>(control::SetpointSource::kHold));
-  if (Status s = setpoints_->Write(sp); !s.ok()) Log(config_, "setpoint not sent: " + s.message());
+  if (Status s = setpoints_->Write(dds::ToSetpoint(config_.zone_id, last_state_.step(), hold)); !s.ok()) Log(config_, "setpoint not sent: " + s.message());
   PublishStatus(last_state_, hold);
 }
 

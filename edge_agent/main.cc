@@ -4,6 +4,7 @@
 #include <csignal>
 #include <fmt/format.h>
 
+#include "core/dds/domain_flag.h"
 #include "core/dds/dds_node.h"
 #include "core/util/cli_values.h"
 #include "edge_agent/edge_agent.h"
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--controller", variant, "learning controller: nfq (default) or nfq-paper; the file's keys apply on top")
       ->check(CLI::IsMember({"nfq", "nfq-paper"}));
   app.add_option("--zone", zone, "zone id (key zone_id)");
-  app.add_option("--domain", domain, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
+  app.add_option("--domain", domain, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(plugtherm::dds::kDomainIdFlag);
   app.add_option("--profile", profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
   app.add_option("--state-dir", state_dir, "where book.sqlite and models.sqlite live");
   app.add_option("--trainer", trainer, "embedded or remote")->check(CLI::IsMember({"embedded", "remote"}));

@@ -99,7 +99,8 @@ add_test(NAME integration.fault_campaign COMMAND ${PROJECT_SOURCE_DIR}/scripts/f
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_fault_campaign 192)
 set_tests_properties(integration.fault_campaign PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 
-add_executable(plugtherm-integration-tests integration/model_rejection_test.cc integration/received_values_test.cc)
+add_executable(plugtherm-integration-tests integration/model_rejection_test.cc integration/received_values_test.cc
+  ../core/dds/dds_node_test.cc)
 target_link_libraries(plugtherm-integration-tests PRIVATE plugtherm_sim GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(plugtherm-integration-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>"
   PLUGTHERM_TRAINER_BIN="$<TARGET_FILE:plugtherm-trainer>")
@@ -112,7 +113,7 @@ target_link_libraries(plugtherm-crossarch PRIVATE plugtherm_core)
 
 add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc ../edge_agent/sources/reading_set_test.cc
   ../edge_agent/outputs/setpoint_sink_test.cc ../edge_agent/home_assistant/commands_test.cc
-  ../edge_agent/home_assistant/user_settings_test.cc ../core/dds/conversions_test.cc)
+  ../edge_agent/home_assistant/user_settings_test.cc ../core/dds/conversions_test.cc ../core/dds/topics_test.cc)
 target_link_libraries(plugtherm-edge-tests PRIVATE plugtherm_edge GTest::gtest_main)
 target_compile_definitions(plugtherm-edge-tests PRIVATE PLUGTHERM_EDGE_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.example.toml"
   PLUGTHERM_EDGE_HOME_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.home.example.toml")

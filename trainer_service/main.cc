@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/control/controller_config_keys.h"
+#include "core/dds/domain_flag.h"
 #include "trainer_service/trainer_service.h"
 #include "plugtherm/version.h"
 #include "core/util/console.h"
@@ -19,7 +20,7 @@ int main(int argc, char** argv) {
   config.domain_id = plugtherm::dds::DomainFromEnvironment(0);
   CLI::App app{"plugtherm-trainer: stores transitions and retrains every zone's model"};
   app.set_version_flag("--version", "plugtherm-trainer " PLUGTHERM_VERSION);
-  app.add_option("--domain", config.domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
+  app.add_option("--domain", config.domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(plugtherm::dds::kDomainIdFlag);
   app.add_option("--profile", config.profile_file, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
   app.add_option("--state-dir", config.state_dir, "where book.sqlite and models.sqlite live");
   app.add_option("--workers", config.workers, "zones trained at once")->check(CLI::Range(1, 64));

@@ -46,11 +46,11 @@ Status TrainerService::Start() {
   auto node = dds::Node::Create({config_.domain_id, "plugtherm-trainer", config_.profile_file});
   if (!node.ok()) return node.status();
   node_ = std::move(node).value();
-  auto ts = node_->MakeReader<msg::Transition, msg::TransitionPubSubType>(dds::kTransitionTopic, dds::QosPreset::kTrainingData);
-  auto rq = node_->MakeReader<msg::TrainRequest, msg::TrainRequestPubSubType>(dds::kTrainRequestTopic, dds::QosPreset::kRequest);
-  auto md = node_->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
-  auto wm = node_->MakeWriter<msg::BookWatermark, msg::BookWatermarkPubSubType>(dds::kBookWatermarkTopic, dds::QosPreset::kLatched);
-  auto rf = node_->MakeWriter<msg::TrainRefusal, msg::TrainRefusalPubSubType>(dds::kTrainRefusalTopic, dds::QosPreset::kRequest);
+  auto ts = node_->MakeReader<msg::Transition>();
+  auto rq = node_->MakeReader<msg::TrainRequest>();
+  auto md = node_->MakeWriter<msg::ModelUpdate>();
+  auto wm = node_->MakeWriter<msg::BookWatermark>();
+  auto rf = node_->MakeWriter<msg::TrainRefusal>();
   for (const Status& s : {ts.status(), rq.status(), md.status(), wm.status(), rf.status()})
     if (!s.ok()) return s;
   refusals_ = *rf;
@@ -216,18 +216,13 @@ void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook&
     return;
   }
   faults_.At("retrain", m.request_id());
-  msg::ModelUpdate u;
-  u.zone_id(m.zone_id());
-  u.version(m.base_version() + 1);
-  u.request_id(m.request_id());
-  u.trained_up_to_seq(m.up_to_seq());
-  u.model(learning::EncodeQModel(*model));
+  const storage::StoredModel trained{m.zone_id(), m.base_version() + 1, m.up_to_seq(), learning::EncodeQModel(*model)};
   {
     std::lock_guard<std::mutex> lock(registry_mutex_);
-    if (Status s = registry_->Save({u.zone_id(), u.version(), u.trained_up_to_seq(), u.model()}); !s.ok())
+    if (Status s = registry_->Save(trained); !s.ok())
       Log("registry: " + s.message());  // the model still goes out: the agent keeps its own copy
   }
-  if (Status s = models_->Write(u); !s.ok()) Log("model not sent: " + s.message());
+  if (Status s = models_->Write(dds::ToMessage(trained, m.request_id())); !s.ok()) Log("model not sent: " + s.message());
 }
 
 void TrainerService::Run(const std::atomic<bool>& stop) {

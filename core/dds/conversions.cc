@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "core/learning/q_model_codec.h"
 #include "core/util/range_check.h"
 #include "core/util/zone_id.h"
 
@@ -23,6 +24,39 @@ msg::Transition ToMessage(const control::Transition& t) {
   m.terminal(t.terminal);
   m.setpoint_c(t.setpoint_c);
   m.manual(t.manual);
+  return m;
+}
+
+msg::Setpoint ToSetpoint(const std::string& zone_id, int64_t step, const control::Decision& d) {
+  msg::Setpoint sp;
+  sp.zone_id(zone_id);
+  sp.step(step);
+  sp.setpoint_c(d.setpoint_c);
+  sp.hvac_on(d.hvac_on);
+  sp.source(static_cast<uint8_t>(d.source));
+  return sp;
+}
+
+msg::ModelUpdate ToMessage(const storage::StoredModel& m, uint64_t request_id) {
+  msg::ModelUpdate u;
+  u.zone_id(m.zone_id);
+  u.version(m.version);
+  u.request_id(request_id);
+  u.trained_up_to_seq(m.trained_up_to_seq);
+  u.model(m.bytes);
+  return u;
+}
+
+msg::TrainRequest ToMessage(const control::RetrainRequest& r, uint64_t config_digest) {
+  msg::TrainRequest m;
+  m.zone_id(r.zone_id);
+  m.request_id(r.request_id);
+  m.up_to_seq(r.up_to_seq);
+  m.tradeoff(r.tradeoff);
+  m.init_seed(r.init_seed);
+  m.base_version(r.base_version);
+  m.base_model(learning::EncodeQModel(r.base_model));
+  m.config_digest(config_digest);
   return m;
 }
 

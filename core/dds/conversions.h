@@ -5,8 +5,10 @@
 #pragma once
 
 #include "core/control/decision_cycle.h"
+#include "core/control/retrainer.h"
 #include "core/control/transition.h"
 #include "core/dds/topics.h"
+#include "core/storage/model_registry.h"
 
 namespace plugtherm::dds {
 
@@ -14,6 +16,15 @@ msg::Transition ToMessage(const control::Transition& t);
 // Refuses a bad zone id, an action outside 0..2, a non-positive sequence number, a time out of
 // range or a non-finite quantity.
 Result<control::Transition> FromMessage(const msg::Transition& m);
+
+// The command answering ZoneState `step` of the zone with decision `d`.
+msg::Setpoint ToSetpoint(const std::string& zone_id, int64_t step, const control::Decision& d);
+
+// A model as the update that carries it; request_id is the request it answers (0: none).
+msg::ModelUpdate ToMessage(const storage::StoredModel& m, uint64_t request_id);
+
+// A retrain request as the agent sends it, with its learning configuration digest.
+msg::TrainRequest ToMessage(const control::RetrainRequest& r, uint64_t config_digest);
 
 control::Observation ToObservation(const msg::ZoneState& s);
 // The readings of `o` on `s` (zone, step and time are left as they are).

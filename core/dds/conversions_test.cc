@@ -45,6 +45,27 @@ TEST(Conversions, TransitionsRoundTripAndBadOnesAreRefusedByName) {
   ExpectRefused(FromMessage(m).status(), "setpoint_c = 80");
 }
 
+TEST(Conversions, SetpointsAndModelUpdatesCarryWhatTheyAreBuiltFrom) {
+  control::Decision d;
+  d.setpoint_c = 23.5;
+  d.hvac_on = true;
+  d.source = control::SetpointSource::kExploration;
+  const msg::Setpoint sp = ToSetpoint("zone0", 41, d);
+  EXPECT_EQ(sp.zone_id(), "zone0");
+  EXPECT_EQ(sp.step(), 41);
+  EXPECT_EQ(sp.setpoint_c(), 23.5);
+  EXPECT_TRUE(sp.hvac_on());
+  EXPECT_EQ(sp.source(), static_cast<uint8_t>(control::SetpointSource::kExploration));
+  EXPECT_TRUE(CheckReceived(sp).ok());
+
+  const msg::ModelUpdate u = ToMessage(storage::StoredModel{"zone0", 4, 300, {1, 2, 3}}, 9);
+  EXPECT_EQ(u.zone_id(), "zone0");
+  EXPECT_EQ(u.version(), 4u);
+  EXPECT_EQ(u.request_id(), 9u);
+  EXPECT_EQ(u.trained_up_to_seq(), 300);
+  EXPECT_EQ(u.model(), (std::vector<uint8_t>{1, 2, 3}));
+}
+
 TEST(Conversions, ReceivedMessagesMeetTheirRules) {
   msg::ZoneState z;
   z.zone_id("zone0");

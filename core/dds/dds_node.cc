@@ -3,24 +3,56 @@
 #include <cstdlib>
 #include <fmt/format.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <mutex>
+#include <thread>
+#include <vector>
 
+#include "core/dds/fastdds_qos.h"
+#include "core/dds/type_support.h"
 #include "core/util/zone_id.h"
 #include "plugthermTypeObject.h"
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 namespace plugtherm::dds {
 namespace fdds = eprosima::fastdds::dds;
 
-int DomainFromEnvironment(int fallback) {
-  const char* v = std::getenv("PLUGTHERM_DOMAIN_ID");
-  if (v == nullptr || *v == '\0') return fallback;
-  char* end = nullptr;
-  const long d = std::strtol(v, &end, 10);
-  return (*end == '\0' && d >= 0 && d <= 232) ? static_cast<int>(d) : fallback;
+namespace detail {
+
+struct WriterEntity {
+  fdds::DataWriter* writer;
+};
+struct ReaderEntity {
+  fdds::DataReader* reader;
+};
+
+Result<std::string> RegisterType(fdds::DomainParticipant* participant, fdds::TopicDataType* type) {
+  // Content filters read fields through the types' TypeObjects, on the reader's side and on the
+  // writers' (which filter before sending), so every process registers them.
+  static std::once_flag type_objects;
+  std::call_once(type_objects, [] { registerplugthermTypes(); });
+  fdds::TypeSupport support(type);
+  // Other vendors: Fast DDS 2.9 announces TYPE_INFORMATION (pid 0x75) in a form XTypes 1.3 does
+  // not define, and Cyclone DDS 0.10 drops every endpoint that carries it (cyclonedds issue 1583),
+  // so no sample would flow. Without it, endpoints match by type name; content filters still read
+  // fields through the registered TypeObjects. Checked by tests/interop (docs/interop.md).
+  support->auto_fill_type_information(false);
+  if (participant->find_type(support.get_type_name()) == nullptr &&
+      support.register_type(participant) != ReturnCode_t::RETCODE_OK)
+    return Status::Internal("dds: cannot register type " + support.get_type_name());
+  return support.get_type_name();
 }
+
+}  // namespace detail
 
 namespace {
 
@@ -54,84 +86,205 @@ fdds::DomainParticipantQos LoopbackQos(const std::string& name) {
   return qos;
 }
 
-}  // namespace
-
-Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
-  if (options.domain_id < 0 || options.domain_id > 232)
-    return Status::InvalidArgument(fmt::format("dds: domain id {} outside 0..232", options.domain_id));
-  // Content filters read fields through the types' TypeObjects, on the reader's side and on the
-  // writers' (which filter before sending), so every process registers them.
-  static std::once_flag registered;
-  std::call_once(registered, [] { registerplugthermTypes(); });
-  auto* factory = fdds::DomainParticipantFactory::get_instance();
+// The participant's QoS: from the XML profile when one is named, else the loopback default.
+Result<fdds::DomainParticipantQos> ParticipantQos(const NodeOptions& options) {
   std::string profile = options.profile_file;
   if (profile.empty()) {
     const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
     if (env != nullptr) profile = env;
   }
+  if (profile.empty()) return LoopbackQos(options.name);
+  // A profile only takes effect through the factory's default participant QoS, and Fast DDS 2.9
+  // rebuilds that from the loaded files' is_default_profile participant only on a reset after
+  // load_profiles (loading a file alone left the built-in transports on: every profile was
+  // ignored). The environment's file first, so that an explicit one wins.
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  factory->load_profiles();
+  if (factory->load_XML_profiles_file(profile) != ReturnCode_t::RETCODE_OK)
+    return Status::InvalidArgument(fmt::format("dds: cannot load XML profile {}", profile));
+  factory->set_default_participant_qos(fdds::PARTICIPANT_QOS_DEFAULT);
   fdds::DomainParticipantQos qos;
-  if (!profile.empty()) {
-    // A profile only takes effect through the factory's default participant QoS, and Fast DDS 2.9
-    // rebuilds that from the loaded files' is_default_profile participant only on a reset after
-    // load_profiles (loading a file alone left the built-in transports on: every profile was
-    // ignored). The environment's file first, so that an explicit one wins.
-    factory->load_profiles();
-    if (factory->load_XML_profiles_file(profile) != ReturnCode_t::RETCODE_OK)
-      return Status::InvalidArgument(fmt::format("dds: cannot load XML profile {}", profile));
-    factory->set_default_participant_qos(fdds::PARTICIPANT_QOS_DEFAULT);
-    factory->get_default_participant_qos(qos);
-    qos.name(options.name);
-  } else {
-    qos = LoopbackQos(options.name);
-  }
-  std::unique_ptr<Node> node(new Node());
-  node->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
-  if (node->participant_ == nullptr)
+  factory->get_default_participant_qos(qos);
+  qos.name(options.name);
+  return qos;
+}
+
+}  // namespace
+
+struct Node::Impl {
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  std::vector<fdds::Topic*> topics;
+  std::vector<fdds::ContentFilteredTopic*> filters;
+  std::vector<std::unique_ptr<detail::WriterEntity>> writers;
+  std::vector<std::unique_ptr<detail::ReaderEntity>> readers;
+
+  ~Impl();
+  Result<fdds::Topic*> TopicFor(const std::string& name, fdds::TopicDataType* type);
+  Result<fdds::ContentFilteredTopic*> FilterFor(fdds::Topic* topic, const std::string& zone_id);
+  Result<detail::WriterEntity*> NewWriter(fdds::Topic* topic, QosPreset preset);
+  Result<detail::ReaderEntity*> NewReader(fdds::TopicDescription* topic, QosPreset preset);
+};
+
+Node::Node(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Node::~Node() = default;
+
+Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
+  if (Status s = ValidateDomainId(options.domain_id); !s.ok()) return s;
+  auto qos = ParticipantQos(options);
+  if (!qos.ok()) return qos.status();
+  auto impl = std::make_unique<Impl>();
+  impl->participant = fdds::DomainParticipantFactory::get_instance()->create_participant(
+      static_cast<fdds::DomainId_t>(options.domain_id), *qos);
+  if (impl->participant == nullptr)
     return Status::Internal(fmt::format("dds: cannot create a participant on domain {}", options.domain_id));
-  node->publisher_ = node->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  if (node->publisher_ == nullptr) return Status::Internal("dds: cannot create a publisher");
-  node->subscriber_ = node->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (node->subscriber_ == nullptr) return Status::Internal("dds: cannot create a subscriber");
-  return node;
+  impl->publisher = impl->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  if (impl->publisher == nullptr) return Status::Internal("dds: cannot create a publisher");
+  impl->subscriber = impl->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (impl->subscriber == nullptr) return Status::Internal("dds: cannot create a subscriber");
+  return std::unique_ptr<Node>(new Node(std::move(impl)));
 }
 
-Node::~Node() {
-  if (participant_ == nullptr) return;
+Node::Impl::~Impl() {
+  if (participant == nullptr) return;
   // Readers and writers, then publisher/subscriber and topics, then the participant.
-  if (publisher_ != nullptr) publisher_->delete_contained_entities();
-  if (subscriber_ != nullptr) subscriber_->delete_contained_entities();
-  if (publisher_ != nullptr) participant_->delete_publisher(publisher_);
-  if (subscriber_ != nullptr) participant_->delete_subscriber(subscriber_);
-  for (auto it = filters_.rbegin(); it != filters_.rend(); ++it) participant_->delete_contentfilteredtopic(*it);
-  for (auto it = topics_.rbegin(); it != topics_.rend(); ++it) participant_->delete_topic(*it);
-  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  if (publisher != nullptr) publisher->delete_contained_entities();
+  if (subscriber != nullptr) subscriber->delete_contained_entities();
+  if (publisher != nullptr) participant->delete_publisher(publisher);
+  if (subscriber != nullptr) participant->delete_subscriber(subscriber);
+  for (auto it = filters.rbegin(); it != filters.rend(); ++it) participant->delete_contentfilteredtopic(*it);
+  for (auto it = topics.rbegin(); it != topics.rend(); ++it) participant->delete_topic(*it);
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
 }
 
-Result<fdds::ContentFilteredTopic*> Node::FilterFor(fdds::Topic* topic, const std::string& zone_id) {
+Result<fdds::ContentFilteredTopic*> Node::Impl::FilterFor(fdds::Topic* topic, const std::string& zone_id) {
   if (Status s = ValidateZoneId(zone_id); !s.ok()) return Status::InvalidArgument("dds: " + s.message());
   const std::string name = topic->get_name() + "/" + zone_id;
-  fdds::ContentFilteredTopic* f = participant_->create_contentfilteredtopic(name, topic, "zone_id = %0", {"'" + zone_id + "'"});
+  const std::string expression = fmt::format("{} = %0", kZoneKey);
+  fdds::ContentFilteredTopic* f = participant->create_contentfilteredtopic(name, topic, expression, {"'" + zone_id + "'"});
   if (f == nullptr) return Status::Internal("dds: cannot create the filtered topic " + name);
-  filters_.push_back(f);
+  filters.push_back(f);
   return f;
 }
 
-Result<fdds::Topic*> Node::TopicFor(const std::string& name, fdds::TopicDataType* type) {
-  fdds::TypeSupport support(type);
-  // Other vendors: Fast DDS 2.9 announces TYPE_INFORMATION (pid 0x75) in a form XTypes 1.3 does
-  // not define, and Cyclone DDS 0.10 drops every endpoint that carries it (cyclonedds issue 1583),
-  // so no sample would flow. Without it, endpoints match by type name; content filters still read
-  // fields through the registered TypeObjects. Checked by tests/interop (docs/interop.md).
-  support->auto_fill_type_information(false);
-  for (fdds::Topic* t : topics_)
-    if (t->get_name() == name) return t;
-  if (participant_->find_type(support.get_type_name()) == nullptr &&
-      support.register_type(participant_) != ReturnCode_t::RETCODE_OK)
-    return Status::Internal("dds: cannot register type " + support.get_type_name());
-  fdds::Topic* topic = participant_->create_topic(name, support.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+Result<fdds::Topic*> Node::Impl::TopicFor(const std::string& name, fdds::TopicDataType* type) {
+  for (fdds::Topic* t : topics)
+    if (t->get_name() == name) {
+      delete type;
+      return t;
+    }
+  auto type_name = detail::RegisterType(participant, type);
+  if (!type_name.ok()) return type_name.status();
+  fdds::Topic* topic = participant->create_topic(name, *type_name, fdds::TOPIC_QOS_DEFAULT);
   if (topic == nullptr) return Status::Internal("dds: cannot create topic " + name);
-  topics_.push_back(topic);
+  topics.push_back(topic);
   return topic;
 }
+
+Result<detail::WriterEntity*> Node::Impl::NewWriter(fdds::Topic* topic, QosPreset preset) {
+  fdds::DataWriter* w = publisher->create_datawriter(topic, WriterQos(preset));
+  if (w == nullptr) return Status::Internal("dds: cannot create a writer on " + topic->get_name());
+  writers.push_back(std::make_unique<detail::WriterEntity>(detail::WriterEntity{w}));
+  return writers.back().get();
+}
+
+Result<detail::ReaderEntity*> Node::Impl::NewReader(fdds::TopicDescription* topic, QosPreset preset) {
+  fdds::DataReader* r = subscriber->create_datareader(topic, ReaderQos(preset));
+  if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + topic->get_name());
+  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r}));
+  return readers.back().get();
+}
+
+template <typename T>
+Result<Writer<T>> Node::MakeWriter() {
+  auto t = impl_->TopicFor(std::string(TopicTraits<T>::kName), new typename detail::TypeSupportOf<T>::Type());
+  if (!t.ok()) return t.status();
+  auto w = impl_->NewWriter(*t, TopicTraits<T>::kQos);
+  if (!w.ok()) return w.status();
+  return Writer<T>(*w);
+}
+
+template <typename T>
+Result<Reader<T>> Node::MakeReader() {
+  auto t = impl_->TopicFor(std::string(TopicTraits<T>::kName), new typename detail::TypeSupportOf<T>::Type());
+  if (!t.ok()) return t.status();
+  auto r = impl_->NewReader(*t, TopicTraits<T>::kQos);
+  if (!r.ok()) return r.status();
+  return Reader<T>(*r);
+}
+
+template <typename T>
+Result<Reader<T>> Node::MakeZoneReader(const std::string& zone_id) {
+  auto t = impl_->TopicFor(std::string(TopicTraits<T>::kName), new typename detail::TypeSupportOf<T>::Type());
+  if (!t.ok()) return t.status();
+  auto f = impl_->FilterFor(*t, zone_id);
+  if (!f.ok()) return f.status();
+  auto r = impl_->NewReader(*f, TopicTraits<T>::kQos);
+  if (!r.ok()) return r.status();
+  return Reader<T>(*r);
+}
+
+template <typename T>
+Status Writer<T>::Write(const T& sample) {
+  T copy = sample;
+  return entity_->writer->write(&copy) ? Status::Ok() : Status::IoError("dds: write failed");
+}
+
+template <typename T>
+int Writer<T>::MatchedReaders() const {
+  fdds::PublicationMatchedStatus s;
+  entity_->writer->get_publication_matched_status(s);
+  return s.current_count;
+}
+
+template <typename T>
+bool Writer<T>::WaitForReaders(int n, std::chrono::milliseconds timeout) const {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (MatchedReaders() < n) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+template <typename T>
+bool Reader<T>::Take(T& out) {
+  fdds::SampleInfo info;
+  while (entity_->reader->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
+    if (info.valid_data) return true;
+  }
+  return false;
+}
+
+template <typename T>
+bool Reader<T>::Wait(std::chrono::milliseconds timeout) {
+  return entity_->reader->wait_for_unread_message(
+      eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) / 1000.0));
+}
+
+template <typename T>
+int Reader<T>::MatchedWriters() const {
+  fdds::SubscriptionMatchedStatus s;
+  entity_->reader->get_subscription_matched_status(s);
+  return s.current_count;
+}
+
+// Every message type of topics.h (a type missing here fails to link where it is used).
+#define PLUGTHERM_DDS_MESSAGE(M)                                           \
+  template class Writer<msg::M>;                                           \
+  template class Reader<msg::M>;                                           \
+  template Result<Writer<msg::M>> Node::MakeWriter<msg::M>();              \
+  template Result<Reader<msg::M>> Node::MakeReader<msg::M>();              \
+  template Result<Reader<msg::M>> Node::MakeZoneReader<msg::M>(const std::string&)
+PLUGTHERM_DDS_MESSAGE(ZoneState);
+PLUGTHERM_DDS_MESSAGE(Setpoint);
+PLUGTHERM_DDS_MESSAGE(Transition);
+PLUGTHERM_DDS_MESSAGE(TrainRequest);
+PLUGTHERM_DDS_MESSAGE(TrainRefusal);
+PLUGTHERM_DDS_MESSAGE(ModelUpdate);
+PLUGTHERM_DDS_MESSAGE(AgentStatus);
+PLUGTHERM_DDS_MESSAGE(BookWatermark);
+#undef PLUGTHERM_DDS_MESSAGE
 
 }  // namespace plugtherm::dds

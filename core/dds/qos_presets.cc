@@ -1,4 +1,4 @@
-#include "core/dds/qos_presets.h"
+#include "core/dds/fastdds_qos.h"
 
 namespace plugtherm::dds {
 namespace fdds = eprosima::fastdds::dds;

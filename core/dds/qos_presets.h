@@ -3,9 +3,6 @@
 // zones (Fast DDS's default of 10 instances would make the 11th zone's writes fail).
 #pragma once
 
-#include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
-#include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
-
 namespace plugtherm::dds {
 
 enum class QosPreset {
@@ -17,7 +14,5 @@ enum class QosPreset {
 };
 
 const char* ToString(QosPreset p);
-eprosima::fastdds::dds::DataWriterQos WriterQos(QosPreset p);
-eprosima::fastdds::dds::DataReaderQos ReaderQos(QosPreset p);
 
 }  // namespace plugtherm::dds

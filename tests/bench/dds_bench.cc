@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "core/dds/dds_node.h"
 #include "core/dds/topics.h"
@@ -40,8 +41,8 @@ struct LiveAgent {
         (dir / "edge.log").string());
     if (!agent->Start().ok()) std::abort();
     node = std::move(dds::Node::Create({domain, "bench", ""})).value();
-    states.emplace(*node->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState));
-    setpoints.emplace(*node->MakeReader<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand));
+    states.emplace(*node->MakeWriter<msg::ZoneState>());
+    setpoints.emplace(*node->MakeReader<msg::Setpoint>());
     states->WaitForReaders(1, std::chrono::seconds(20));
     while (setpoints->MatchedWriters() < 1) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }

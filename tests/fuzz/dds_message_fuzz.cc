@@ -3,10 +3,10 @@
 // receiver's rule (dds::CheckReceived, dds::FromMessage, then what the receiver does with an
 // accepted sample) must refuse or handle every one without crashing. One target per message,
 // chosen by PLUGTHERM_FUZZ_MESSAGE (the message's type name).
-#include <fastdds/rtps/common/SerializedPayload.h>
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include "core/control/decision_cycle.h"
+#include "core/dds/cdr.h"
 #include "core/dds/conversions.h"
 #include "core/learning/q_model_codec.h"
 #include "core/util/clock.h"
@@ -95,19 +95,11 @@ void Use(const msg::BookWatermark& m) {
   if (dds::CheckReceived(m).ok()) Require(m.contiguous_seq() >= 0, "watermark not negative");
 }
 
-template <typename M, typename PubSub>
+template <typename M>
 void Receive(const uint8_t* data, size_t size) {
   M m;
   if (size > 0 && (data[0] & 1)) {  // CDR bytes as they arrive
-    eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(size - 1));
-    if (size > 1) std::memcpy(payload.data, data + 1, size - 1);
-    payload.length = static_cast<uint32_t>(size - 1);
-    PubSub type;
-    try {
-      if (!type.deserialize(&payload, &m)) return;
-    } catch (...) {
-      return;  // Fast CDR throws on a short buffer; its reader drops the sample
-    }
+    if (!dds::FromCdr(data + 1, size - 1, m)) return;
   } else {
     FuzzedDataProvider p(data, size);
     Fill(p, m);
@@ -118,11 +110,8 @@ void Receive(const uint8_t* data, size_t size) {
 }  // namespace
 }  // namespace plugtherm::fuzz
 
-#define PLUGTHERM_CAT(a, b) a##b
-#define PLUGTHERM_PUBSUB(m) PLUGTHERM_CAT(m, PubSubType)
-
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace plugtherm;
-  fuzz::Receive<msg::PLUGTHERM_FUZZ_MESSAGE, msg::PLUGTHERM_PUBSUB(PLUGTHERM_FUZZ_MESSAGE)>(data, size);
+  fuzz::Receive<msg::PLUGTHERM_FUZZ_MESSAGE>(data, size);
   return 0;
 }

@@ -12,8 +12,8 @@
 #include <thread>
 #include <zlib.h>
 
+#include "core/dds/conversions.h"
 #include "core/dds/dds_node.h"
-#include "core/dds/topics.h"
 #include "core/learning/q_model_codec.h"
 #include "core/control/decision_cycle.h"
 #include "core/util/clock.h"
@@ -33,10 +33,10 @@ class ModelRejection : public ::testing::Test {
     std::filesystem::create_directories(dir_);
     Launch({"--trainer", "embedded"});
     node_ = std::move(dds::Node::Create({kDomain, "forger", ""})).value();
-    states_.emplace(*node_->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState));
-    models_.emplace(*node_->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched));
-    setpoints_.emplace(*node_->MakeReader<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand));
-    status_.emplace(*node_->MakeReader<msg::AgentStatus, msg::AgentStatusPubSubType>(dds::kAgentStatusTopic, dds::QosPreset::kLatched));
+    states_.emplace(*node_->MakeWriter<msg::ZoneState>());
+    models_.emplace(*node_->MakeWriter<msg::ModelUpdate>());
+    setpoints_.emplace(*node_->MakeReader<msg::Setpoint>());
+    status_.emplace(*node_->MakeReader<msg::AgentStatus>());
     ASSERT_TRUE(states_->WaitForReaders(1, std::chrono::seconds(20)));
     ASSERT_TRUE(models_->WaitForReaders(1, std::chrono::seconds(20)));
   }
@@ -128,12 +128,9 @@ class ModelRejection : public ::testing::Test {
     return st;
   }
 
+  // An update that answers no request.
   msg::ModelUpdate Update(uint64_t version, std::vector<uint8_t> bytes, const std::string& zone = kZone) {
-    msg::ModelUpdate u;
-    u.zone_id(zone);
-    u.version(version);
-    u.model(std::move(bytes));
-    return u;
+    return dds::ToMessage(storage::StoredModel{zone, version, 0, std::move(bytes)}, 0);
   }
 
   // A model of the network a default plugtherm-edge runs (the nfq controller's).
@@ -286,7 +283,7 @@ TEST_F(ModelRejection, TrainerAnswersItsOwnConfigAndRefusesAnother) {
 // valid update (here a newer one) is installed after the step, not in the middle of the retrain,
 // where it made the answer look stale and the agent wait out its timeout. The test plays the trainer.
 TEST_F(ModelRejection, AnotherUpdateDuringARetrainWaitsForTheStepToEnd) {
-  auto requests = *node_->MakeReader<msg::TrainRequest, msg::TrainRequestPubSubType>(dds::kTrainRequestTopic, dds::QosPreset::kRequest);
+  auto requests = *node_->MakeReader<msg::TrainRequest>();
   Launch({"--trainer", "remote", "--remote-timeout", "30"});
   std::thread trainer([&] {
     msg::TrainRequest r;
@@ -294,9 +291,8 @@ TEST_F(ModelRejection, AnotherUpdateDuringARetrainWaitsForTheStepToEnd) {
     while (!requests.Take(r) && std::chrono::steady_clock::now() < deadline) requests.Wait(std::chrono::milliseconds(20));
     EXPECT_TRUE(models_->Write(Update(50, ValidModel(9))).ok());  // answers no request
     std::this_thread::sleep_for(std::chrono::milliseconds(300));  // latched, one per zone: let it arrive first
-    msg::ModelUpdate answer = Update(r.base_version() + 1, ValidModel(10));
-    answer.request_id(r.request_id());
-    answer.trained_up_to_seq(r.up_to_seq());
+    const msg::ModelUpdate answer =
+        dds::ToMessage(storage::StoredModel{kZone, r.base_version() + 1, r.up_to_seq(), ValidModel(10)}, r.request_id());
     EXPECT_TRUE(models_->Write(answer).ok());
   });
   int64_t step = 1;
@@ -332,9 +328,9 @@ TEST(StaleReadings, AgentHoldsAndFlagsWhenTheSensorGoesQuiet) {
                                   (dir / "edge.log").string());
   ASSERT_TRUE(agent.Start().ok());
   auto node = std::move(dds::Node::Create({kStaleDomain, "sensor", ""})).value();
-  auto states = *node->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState);
-  auto status = *node->MakeReader<msg::AgentStatus, msg::AgentStatusPubSubType>(dds::kAgentStatusTopic, dds::QosPreset::kLatched);
-  auto setpoints = *node->MakeReader<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand);
+  auto states = *node->MakeWriter<msg::ZoneState>();
+  auto status = *node->MakeReader<msg::AgentStatus>();
+  auto setpoints = *node->MakeReader<msg::Setpoint>();
   ASSERT_TRUE(states.WaitForReaders(1, std::chrono::seconds(20)));
   msg::ZoneState s;
   s.zone_id("quiet");

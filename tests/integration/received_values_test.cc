@@ -43,9 +43,9 @@ TEST(ReceivedValues, SamplesBreakingTheirRuleAreRefusedAndCounted) {
                                   (dir / "edge.log").string());
   ASSERT_TRUE(agent.Start().ok());
   auto node = std::move(dds::Node::Create({kDomain, "values-test", ""})).value();
-  auto states = *node->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState);
-  auto marks = *node->MakeWriter<msg::BookWatermark, msg::BookWatermarkPubSubType>(dds::kBookWatermarkTopic, dds::QosPreset::kLatched);
-  auto status = *node->MakeReader<msg::AgentStatus, msg::AgentStatusPubSubType>(dds::kAgentStatusTopic, dds::QosPreset::kLatched);
+  auto states = *node->MakeWriter<msg::ZoneState>();
+  auto marks = *node->MakeWriter<msg::BookWatermark>();
+  auto status = *node->MakeReader<msg::AgentStatus>();
   ASSERT_TRUE(states.WaitForReaders(1, std::chrono::seconds(20)));
   ASSERT_TRUE(marks.WaitForReaders(1, std::chrono::seconds(20)));
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/util/cli_values.h"
+#include "core/dds/domain_flag.h"
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/cli/scenario_inputs.h"
 #include "zone_sim/experiment/report.h"
@@ -109,7 +110,7 @@ void RegisterRunCommand(CLI::App& app) {
                   "readings and set-points on MQTT, the trainer on DDS");
   cmd->add_option("--state-dir", args->state_dir, "distributed: books, models and logs of the processes");
   cmd->add_option("--domain", args->domain, "distributed: DDS domain id (default: from the process id)")
-      ->check(CLI::Range(0, 232));
+      ->check(dds::kDomainIdFlag);
   cmd->add_flag("--resume", args->resume,
                 "distributed: continue the run that --state-dir holds (a state dir that holds a run is refused without it)");
   cmd->add_option("--child-prefix", args->child_prefix,

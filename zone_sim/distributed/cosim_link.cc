@@ -59,10 +59,10 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
   auto node = dds::Node::Create({o.domain_id, "plugtherm-sim", ""});
   if (!node.ok()) return node.status();
   link->node_ = std::move(node).value();
-  auto states = link->node_->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState);
-  auto setpoints = link->node_->MakeReader<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand);
-  auto status = link->node_->MakeReader<msg::AgentStatus, msg::AgentStatusPubSubType>(dds::kAgentStatusTopic, dds::QosPreset::kLatched);
-  auto marks = link->node_->MakeReader<msg::BookWatermark, msg::BookWatermarkPubSubType>(dds::kBookWatermarkTopic, dds::QosPreset::kLatched);
+  auto states = link->node_->MakeWriter<msg::ZoneState>();
+  auto setpoints = link->node_->MakeReader<msg::Setpoint>();
+  auto status = link->node_->MakeReader<msg::AgentStatus>();
+  auto marks = link->node_->MakeReader<msg::BookWatermark>();
   for (const Status& s : {states.status(), setpoints.status(), status.status(), marks.status()})
     if (!s.ok()) return s;
   link->watermarks_ = *marks;
