@@ -192,9 +192,9 @@ void TrainerService::Worker() {
 }
 
 void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook& book) {
-  auto base = learning::DecodeQModel(m.base_model(), config_.controller.network);
-  if (!base.ok()) {
-    Log(fmt::format("request {} of zone {} refused: {}", m.request_id(), m.zone_id(), base.status().message()));
+  auto request = dds::FromMessage(m, config_.controller.network);
+  if (!request.ok()) {
+    Log(fmt::format("request {} of zone {} refused: {}", m.request_id(), m.zone_id(), request.status().message()));
     return;
   }
   auto transitions = book.LoadRange(m.zone_id(), 1, m.up_to_seq());
@@ -202,15 +202,7 @@ void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook&
     Log("book: " + transitions.status().message());
     return;
   }
-  control::RetrainRequest request;
-  request.zone_id = m.zone_id();
-  request.request_id = m.request_id();
-  request.up_to_seq = m.up_to_seq();
-  request.tradeoff = m.tradeoff();
-  request.init_seed = m.init_seed();
-  request.base_version = m.base_version();
-  request.base_model = std::move(base).value();
-  auto model = control::RetrainNfq(config_.controller, request, *transitions);
+  auto model = control::RetrainNfq(config_.controller, *request, *transitions);
   if (!model.ok()) {
     Log(fmt::format("retrain of zone {} failed: {}", m.zone_id(), model.status().message()));
     return;

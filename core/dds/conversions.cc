@@ -60,6 +60,20 @@ msg::TrainRequest ToMessage(const control::RetrainRequest& r, uint64_t config_di
   return m;
 }
 
+Result<control::RetrainRequest> FromMessage(const msg::TrainRequest& m, const learning::MlpShape& network) {
+  auto base = learning::DecodeQModel(m.base_model(), network);
+  if (!base.ok()) return base.status();
+  control::RetrainRequest r;
+  r.zone_id = m.zone_id();
+  r.request_id = m.request_id();
+  r.up_to_seq = m.up_to_seq();
+  r.tradeoff = m.tradeoff();
+  r.init_seed = m.init_seed();
+  r.base_version = m.base_version();
+  r.base_model = std::move(base).value();
+  return r;
+}
+
 namespace {
 
 // Local civil seconds from 1970 to 2200: anything else is not a time a zone can be at.

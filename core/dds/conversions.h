@@ -25,6 +25,9 @@ msg::ModelUpdate ToMessage(const storage::StoredModel& m, uint64_t request_id);
 
 // A retrain request as the agent sends it, with its learning configuration digest.
 msg::TrainRequest ToMessage(const control::RetrainRequest& r, uint64_t config_digest);
+// The request the trainer serves: the base model decoded for `network` (its error as
+// learning::DecodeQModel gives it). The message has passed CheckReceived.
+Result<control::RetrainRequest> FromMessage(const msg::TrainRequest& m, const learning::MlpShape& network);
 
 control::Observation ToObservation(const msg::ZoneState& s);
 // The readings of `o` on `s` (zone, step and time are left as they are).

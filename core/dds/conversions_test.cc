@@ -3,6 +3,8 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
+#include "core/learning/q_model_codec.h"
+
 namespace plugtherm::dds {
 namespace {
 
@@ -64,6 +66,31 @@ TEST(Conversions, SetpointsAndModelUpdatesCarryWhatTheyAreBuiltFrom) {
   EXPECT_EQ(u.request_id(), 9u);
   EXPECT_EQ(u.trained_up_to_seq(), 300);
   EXPECT_EQ(u.model(), (std::vector<uint8_t>{1, 2, 3}));
+}
+
+TEST(Conversions, TrainRequestsRoundTripWithTheirBaseModel) {
+  const auto network = control::PresetConfig(control::ControllerVariant::kNfq).network;
+  control::RetrainRequest r;
+  r.zone_id = "zone0";
+  r.request_id = 3;
+  r.up_to_seq = 144;
+  r.tradeoff = 0.25;
+  r.init_seed = 77;
+  r.base_version = 2;
+  r.base_model = learning::QModel(network);
+  msg::TrainRequest m = ToMessage(r, 0xabcdu);
+  EXPECT_EQ(m.config_digest(), 0xabcdu);
+  auto back = FromMessage(m, network);
+  ASSERT_TRUE(back.ok()) << back.status().ToString();
+  EXPECT_EQ(back->zone_id, "zone0");
+  EXPECT_EQ(back->request_id, 3u);
+  EXPECT_EQ(back->up_to_seq, 144);
+  EXPECT_EQ(back->tradeoff, 0.25);
+  EXPECT_EQ(back->init_seed, 77u);
+  EXPECT_EQ(back->base_version, 2u);
+  EXPECT_EQ(learning::EncodeQModel(back->base_model), m.base_model());
+  m.base_model().back() ^= 1;  // the checksum no longer holds
+  EXPECT_FALSE(FromMessage(m, network).ok());
 }
 
 TEST(Conversions, ReceivedMessagesMeetTheirRules) {

@@ -109,6 +109,11 @@ Result<fdds::DomainParticipantQos> ParticipantQos(const NodeOptions& options) {
   return qos;
 }
 
+template <typename T>
+fdds::TopicDataType* NewTypeSupport() {
+  return new typename detail::TypeSupportOf<T>::Type();
+}
+
 }  // namespace
 
 struct Node::Impl {
@@ -123,8 +128,10 @@ struct Node::Impl {
   ~Impl();
   Result<fdds::Topic*> TopicFor(const std::string& name, fdds::TopicDataType* type);
   Result<fdds::ContentFilteredTopic*> FilterFor(fdds::Topic* topic, const std::string& zone_id);
-  Result<detail::WriterEntity*> NewWriter(fdds::Topic* topic, QosPreset preset);
-  Result<detail::ReaderEntity*> NewReader(fdds::TopicDescription* topic, QosPreset preset);
+  // Takes `type`. A reader with a zone_id reads that zone only, else every zone.
+  Result<detail::WriterEntity*> NewWriter(const std::string& topic, fdds::TopicDataType* type, QosPreset preset);
+  Result<detail::ReaderEntity*> NewReader(const std::string& topic, fdds::TopicDataType* type, QosPreset preset,
+                                          const std::string* zone_id);
 };
 
 Node::Node(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -182,45 +189,48 @@ Result<fdds::Topic*> Node::Impl::TopicFor(const std::string& name, fdds::TopicDa
   return topic;
 }
 
-Result<detail::WriterEntity*> Node::Impl::NewWriter(fdds::Topic* topic, QosPreset preset) {
-  fdds::DataWriter* w = publisher->create_datawriter(topic, WriterQos(preset));
-  if (w == nullptr) return Status::Internal("dds: cannot create a writer on " + topic->get_name());
+Result<detail::WriterEntity*> Node::Impl::NewWriter(const std::string& topic, fdds::TopicDataType* type, QosPreset preset) {
+  auto t = TopicFor(topic, type);
+  if (!t.ok()) return t.status();
+  fdds::DataWriter* w = publisher->create_datawriter(*t, WriterQos(preset));
+  if (w == nullptr) return Status::Internal("dds: cannot create a writer on " + topic);
   writers.push_back(std::make_unique<detail::WriterEntity>(detail::WriterEntity{w}));
   return writers.back().get();
 }
 
-Result<detail::ReaderEntity*> Node::Impl::NewReader(fdds::TopicDescription* topic, QosPreset preset) {
-  fdds::DataReader* r = subscriber->create_datareader(topic, ReaderQos(preset));
-  if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + topic->get_name());
+Result<detail::ReaderEntity*> Node::Impl::NewReader(const std::string& topic, fdds::TopicDataType* type, QosPreset preset,
+                                                    const std::string* zone_id) {
+  auto t = TopicFor(topic, type);
+  if (!t.ok()) return t.status();
+  fdds::TopicDescription* description = *t;
+  if (zone_id != nullptr) {
+    auto f = FilterFor(*t, *zone_id);
+    if (!f.ok()) return f.status();
+    description = *f;
+  }
+  fdds::DataReader* r = subscriber->create_datareader(description, ReaderQos(preset));
+  if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + description->get_name());
   readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r}));
   return readers.back().get();
 }
 
 template <typename T>
 Result<Writer<T>> Node::MakeWriter() {
-  auto t = impl_->TopicFor(std::string(TopicTraits<T>::kName), new typename detail::TypeSupportOf<T>::Type());
-  if (!t.ok()) return t.status();
-  auto w = impl_->NewWriter(*t, TopicTraits<T>::kQos);
+  auto w = impl_->NewWriter(std::string(TopicTraits<T>::kName), NewTypeSupport<T>(), TopicTraits<T>::kQos);
   if (!w.ok()) return w.status();
   return Writer<T>(*w);
 }
 
 template <typename T>
 Result<Reader<T>> Node::MakeReader() {
-  auto t = impl_->TopicFor(std::string(TopicTraits<T>::kName), new typename detail::TypeSupportOf<T>::Type());
-  if (!t.ok()) return t.status();
-  auto r = impl_->NewReader(*t, TopicTraits<T>::kQos);
+  auto r = impl_->NewReader(std::string(TopicTraits<T>::kName), NewTypeSupport<T>(), TopicTraits<T>::kQos, nullptr);
   if (!r.ok()) return r.status();
   return Reader<T>(*r);
 }
 
 template <typename T>
 Result<Reader<T>> Node::MakeZoneReader(const std::string& zone_id) {
-  auto t = impl_->TopicFor(std::string(TopicTraits<T>::kName), new typename detail::TypeSupportOf<T>::Type());
-  if (!t.ok()) return t.status();
-  auto f = impl_->FilterFor(*t, zone_id);
-  if (!f.ok()) return f.status();
-  auto r = impl_->NewReader(*f, TopicTraits<T>::kQos);
+  auto r = impl_->NewReader(std::string(TopicTraits<T>::kName), NewTypeSupport<T>(), TopicTraits<T>::kQos, &zone_id);
   if (!r.ok()) return r.status();
   return Reader<T>(*r);
 }
