@@ -46,11 +46,11 @@ Status TrainerService::Start() {
   auto node = dds::Node::Create({config_.domain_id, "plugtherm-trainer", config_.profile_file});
   if (!node.ok()) return node.status();
   node_ = std::move(node).value();
-  auto ts = node_->MakeReader<msg::Transition, msg::TransitionPubSubType>(dds::kTransitionTopic, dds::QosPreset::kTrainingData);
-  auto rq = node_->MakeReader<msg::TrainRequest, msg::TrainRequestPubSubType>(dds::kTrainRequestTopic, dds::QosPreset::kRequest);
-  auto md = node_->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
-  auto wm = node_->MakeWriter<msg::BookWatermark, msg::BookWatermarkPubSubType>(dds::kBookWatermarkTopic, dds::QosPreset::kLatched);
-  auto rf = node_->MakeWriter<msg::TrainRefusal, msg::TrainRefusalPubSubType>(dds::kTrainRefusalTopic, dds::QosPreset::kRequest);
+  auto ts = node_->MakeReader<msg::Transition>();
+  auto rq = node_->MakeReader<msg::TrainRequest>();
+  auto md = node_->MakeWriter<msg::ModelUpdate>();
+  auto wm = node_->MakeWriter<msg::BookWatermark>();
+  auto rf = node_->MakeWriter<msg::TrainRefusal>();
   for (const Status& s : {ts.status(), rq.status(), md.status(), wm.status(), rf.status()})
     if (!s.ok()) return s;
   refusals_ = *rf;
@@ -192,9 +192,9 @@ void TrainerService::Worker() {
 }
 
 void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook& book) {
-  auto base = learning::DecodeQModel(m.base_model(), config_.controller.network);
-  if (!base.ok()) {
-    Log(fmt::format("request {} of zone {} refused: {}", m.request_id(), m.zone_id(), base.status().message()));
+  auto request = dds::FromMessage(m, config_.controller.network);
+  if (!request.ok()) {
+    Log(fmt::format("request {} of zone {} refused: {}", m.request_id(), m.zone_id(), request.status().message()));
     return;
   }
   auto transitions = book.LoadRange(m.zone_id(), 1, m.up_to_seq());
@@ -202,32 +202,19 @@ void TrainerService::Train(const msg::TrainRequest& m, storage::TransitionsBook&
     Log("book: " + transitions.status().message());
     return;
   }
-  control::RetrainRequest request;
-  request.zone_id = m.zone_id();
-  request.request_id = m.request_id();
-  request.up_to_seq = m.up_to_seq();
-  request.tradeoff = m.tradeoff();
-  request.init_seed = m.init_seed();
-  request.base_version = m.base_version();
-  request.base_model = std::move(base).value();
-  auto model = control::RetrainNfq(config_.controller, request, *transitions);
+  auto model = control::RetrainNfq(config_.controller, *request, *transitions);
   if (!model.ok()) {
     Log(fmt::format("retrain of zone {} failed: {}", m.zone_id(), model.status().message()));
     return;
   }
   faults_.At("retrain", m.request_id());
-  msg::ModelUpdate u;
-  u.zone_id(m.zone_id());
-  u.version(m.base_version() + 1);
-  u.request_id(m.request_id());
-  u.trained_up_to_seq(m.up_to_seq());
-  u.model(learning::EncodeQModel(*model));
+  const storage::StoredModel trained{m.zone_id(), m.base_version() + 1, m.up_to_seq(), learning::EncodeQModel(*model)};
   {
     std::lock_guard<std::mutex> lock(registry_mutex_);
-    if (Status s = registry_->Save({u.zone_id(), u.version(), u.trained_up_to_seq(), u.model()}); !s.ok())
+    if (Status s = registry_->Save(trained); !s.ok())
       Log("registry: " + s.message());  // the model still goes out: the agent keeps its own copy
   }
-  if (Status s = models_->Write(u); !s.ok()) Log("model not sent: " + s.message());
+  if (Status s = models_->Write(dds::ToMessage(trained, m.request_id())); !s.ok()) Log("model not sent: " + s.message());
 }
 
 void TrainerService::Run(const std::atomic<bool>& stop) {

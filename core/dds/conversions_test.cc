@@ -3,6 +3,8 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
+#include "core/learning/q_model_codec.h"
+
 namespace plugtherm::dds {
 namespace {
 
@@ -43,6 +45,52 @@ TEST(Conversions, TransitionsRoundTripAndBadOnesAreRefusedByName) {
   m = ToMessage(ATransition());
   m.setpoint_c(80);
   ExpectRefused(FromMessage(m).status(), "setpoint_c = 80");
+}
+
+TEST(Conversions, SetpointsAndModelUpdatesCarryWhatTheyAreBuiltFrom) {
+  control::Decision d;
+  d.setpoint_c = 23.5;
+  d.hvac_on = true;
+  d.source = control::SetpointSource::kExploration;
+  const msg::Setpoint sp = ToSetpoint("zone0", 41, d);
+  EXPECT_EQ(sp.zone_id(), "zone0");
+  EXPECT_EQ(sp.step(), 41);
+  EXPECT_EQ(sp.setpoint_c(), 23.5);
+  EXPECT_TRUE(sp.hvac_on());
+  EXPECT_EQ(sp.source(), static_cast<uint8_t>(control::SetpointSource::kExploration));
+  EXPECT_TRUE(CheckReceived(sp).ok());
+
+  const msg::ModelUpdate u = ToMessage(storage::StoredModel{"zone0", 4, 300, {1, 2, 3}}, 9);
+  EXPECT_EQ(u.zone_id(), "zone0");
+  EXPECT_EQ(u.version(), 4u);
+  EXPECT_EQ(u.request_id(), 9u);
+  EXPECT_EQ(u.trained_up_to_seq(), 300);
+  EXPECT_EQ(u.model(), (std::vector<uint8_t>{1, 2, 3}));
+}
+
+TEST(Conversions, TrainRequestsRoundTripWithTheirBaseModel) {
+  const auto network = control::PresetConfig(control::ControllerVariant::kNfq).network;
+  control::RetrainRequest r;
+  r.zone_id = "zone0";
+  r.request_id = 3;
+  r.up_to_seq = 144;
+  r.tradeoff = 0.25;
+  r.init_seed = 77;
+  r.base_version = 2;
+  r.base_model = learning::QModel(network);
+  msg::TrainRequest m = ToMessage(r, 0xabcdu);
+  EXPECT_EQ(m.config_digest(), 0xabcdu);
+  auto back = FromMessage(m, network);
+  ASSERT_TRUE(back.ok()) << back.status().ToString();
+  EXPECT_EQ(back->zone_id, "zone0");
+  EXPECT_EQ(back->request_id, 3u);
+  EXPECT_EQ(back->up_to_seq, 144);
+  EXPECT_EQ(back->tradeoff, 0.25);
+  EXPECT_EQ(back->init_seed, 77u);
+  EXPECT_EQ(back->base_version, 2u);
+  EXPECT_EQ(learning::EncodeQModel(back->base_model), m.base_model());
+  m.base_model().back() ^= 1;  // the checksum no longer holds
+  EXPECT_FALSE(FromMessage(m, network).ok());
 }
 
 TEST(Conversions, ReceivedMessagesMeetTheirRules) {
