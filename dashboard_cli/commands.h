@@ -12,6 +12,7 @@ namespace plugtherm::dash {
 struct CommonOptions {
   int domain_id = 0;
   std::string profile;
+  std::string security;  // DDS-Security folder, identity dash; empty: off
 };
 
 Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o);

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "core/dds/security.h"
 #include "core/util/zone_id.h"
 #include "dashboard_cli/commands.h"
 #include "dashboard_cli/topic_tap.h"
@@ -11,7 +12,7 @@
 namespace plugtherm::dash {
 
 Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o) {
-  return dds::Node::Create({o.domain_id, "plugtherm-dash", o.profile});
+  return dds::Node::Create({o.domain_id, "plugtherm-dash", o.profile, o.security, dds::kDashIdentity});
 }
 
 Result<OpenedTap> OpenTap(const CommonOptions& o, const std::string& name, const std::string& zone) {
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.add_option("--domain", common->domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   app.add_option("--profile", common->profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
+  app.add_option("--security", common->security, "DDS-Security folder, identity dash (deploy/security/make-pki.sh)");
   RegisterList(app, common);
   RegisterEcho(app, common);
   RegisterHz(app, common);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/control/controller_config_keys.h"
+#include "core/dds/security.h"
 #include "core/util/range_check.h"
 #include "core/util/zone_id.h"
 #include "edge_agent/mqtt/mqtt_client.h"
@@ -18,6 +19,7 @@ Status LoadAgentConfig(const std::string& path, AgentConfig& c) {
   k.Get("zone_id", c.zone_id);
   k.Get("domain_id", c.domain_id);
   k.Get("profile_file", c.profile_file);
+  k.Get("security_dir", c.security_dir);
   k.Get("state_dir", c.state_dir);
   k.Get("trainer", trainer);
   k.Get("remote_timeout_s", c.remote_timeout_s);
@@ -40,6 +42,7 @@ Status ValidateAgentConfig(const AgentConfig& c) {
                              "edge");
       !s.ok())
     return s;
+  if (Status s = dds::CheckSecurityDir(c.security_dir, dds::EdgeIdentity(c.zone_id), "edge: security_dir"); !s.ok()) return s;
   if (Status s = control::ValidateControllerConfig(c.controller); !s.ok()) return Status::InvalidArgument("edge: " + s.message());
   if (Status s = ValidateHomeConfig(c.home); !s.ok()) return s;
   return Status::Ok();

@@ -43,6 +43,7 @@ struct AgentConfig {
   std::string zone_id;
   int domain_id = 0;
   std::string profile_file;       // Fast DDS XML profile; empty: loopback default
+  std::string security_dir;       // DDS-Security files (deploy/security/make-pki.sh); empty: off
   std::string state_dir = ".";    // book.sqlite and models.sqlite live here
   TrainerMode trainer = TrainerMode::kEmbedded;
   double remote_timeout_s = 10;   // then the embedded trainer retrains instead

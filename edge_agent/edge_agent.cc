@@ -14,6 +14,7 @@
 
 #include "core/control/learning_digest.h"
 #include "core/dds/conversions.h"
+#include "core/dds/security.h"
 #include "core/storage/state_dir.h"
 #include "core/learning/q_model_codec.h"
 #include "edge_agent/model_acceptance.h"
@@ -170,7 +171,8 @@ Status EdgeAgent::Start() {
   book_ = std::move(stores->book);
   registry_ = std::move(stores->registry);
 
-  auto node = dds::Node::Create({config_.domain_id, "plugtherm-edge/" + config_.zone_id, config_.profile_file});
+  auto node = dds::Node::Create({config_.domain_id, "plugtherm-edge/" + config_.zone_id, config_.profile_file, config_.security_dir,
+                                 dds::EdgeIdentity(config_.zone_id), {config_.zone_id}});
   if (!node.ok()) return node.status();
   node_ = std::move(node).value();
   const std::string& zone = config_.zone_id;

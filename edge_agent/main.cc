@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   double tradeoff = 0, timeout = 0;
   uint64_t seed = 0;
   int occupied_from = 0, occupied_until = 0;
-  std::string state_dir, profile;
+  std::string state_dir, profile, security;
   bool lockstep = false;
   using plugtherm::cli::kCount;
   using plugtherm::cli::kFiniteNumber;
@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   app.add_option("--zone", zone, "zone id (key zone_id)");
   app.add_option("--domain", domain, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(CLI::Range(0, 232));
   app.add_option("--profile", profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
+  app.add_option("--security", security, "DDS-Security folder, identity edge-<zone> (key security_dir; deploy/security/make-pki.sh)");
   app.add_option("--state-dir", state_dir, "where book.sqlite and models.sqlite live");
   app.add_option("--trainer", trainer, "embedded or remote")->check(CLI::IsMember({"embedded", "remote"}));
   CLI::Option* timeout_flag = app.add_option("--remote-timeout", timeout,
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
   if (domain >= 0) config.domain_id = domain;
   if (!profile.empty()) config.profile_file = profile;
   if (!state_dir.empty()) config.state_dir = state_dir;
+  if (!security.empty()) config.security_dir = security;
   if (!trainer.empty()) config.trainer = trainer == "remote" ? plugtherm::edge::TrainerMode::kRemote : plugtherm::edge::TrainerMode::kEmbedded;
   if (timeout_flag->count() > 0) config.remote_timeout_s = timeout;
   if (tradeoff_flag->count() > 0) config.controller.tradeoff = tradeoff;

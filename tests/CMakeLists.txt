@@ -106,6 +106,13 @@ target_compile_definitions(plugtherm-integration-tests PRIVATE PLUGTHERM_EDGE_BI
 add_dependencies(plugtherm-integration-tests plugtherm-edge plugtherm-trainer)
 gtest_discover_tests(plugtherm-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
+# DDS-Security with make-pki.sh's files (DDS domains 202..205).
+add_executable(plugtherm-security-tests security/security_test.cc)
+target_link_libraries(plugtherm-security-tests PRIVATE plugtherm_dds GTest::gtest_main)
+target_compile_definitions(plugtherm-security-tests PRIVATE PLUGTHERM_MAKE_PKI="${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh"
+  PLUGTHERM_BAD_IDENTITIES="${CMAKE_CURRENT_SOURCE_DIR}/security/bad_identities.sh")
+gtest_discover_tests(plugtherm-security-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+
 # The halves of armel.crossarch, built for both architectures (scripts/build-pi.sh builds it too).
 add_executable(plugtherm-crossarch crossarch/crossarch_tool.cc)
 target_link_libraries(plugtherm-crossarch PRIVATE plugtherm_core)

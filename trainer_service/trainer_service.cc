@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/control/learning_digest.h"
+#include "core/dds/security.h"
 #include "core/control/retrainer.h"
 #include "core/dds/conversions.h"
 #include "core/storage/state_dir.h"
@@ -43,7 +44,7 @@ Status TrainerService::Start() {
   registry_ = std::move(stores->registry);
   faults_ = FaultPoints::FromEnvironment("PLUGTHERM_TRAINER_FAULTS", "trainer", config_.state_dir);
   if (!faults_.empty()) book_->SetBeforeCommitHook([this](int64_t seq) { faults_.At("book", seq); });
-  auto node = dds::Node::Create({config_.domain_id, "plugtherm-trainer", config_.profile_file});
+  auto node = dds::Node::Create({config_.domain_id, "plugtherm-trainer", config_.profile_file, config_.security_dir, dds::kTrainerIdentity});
   if (!node.ok()) return node.status();
   node_ = std::move(node).value();
   auto ts = node_->MakeReader<msg::Transition, msg::TransitionPubSubType>(dds::kTransitionTopic, dds::QosPreset::kTrainingData);

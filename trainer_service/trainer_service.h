@@ -29,6 +29,7 @@ namespace plugtherm::trainer {
 struct TrainerConfig {
   int domain_id = 0;
   std::string profile_file;
+  std::string security_dir;  // DDS-Security folder (identity "trainer"); empty: off
   std::string state_dir = ".";
   int workers = 2;
   bool exit_with_parent = false;  // stop when the process that started us is gone (co-simulation)

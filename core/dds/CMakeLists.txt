@@ -20,6 +20,6 @@ target_compile_options(plugtherm_msgs PRIVATE -w)
 # The generated type-object code does not compile as C++20 (fastcdr 1.0 comparison operators).
 set_target_properties(plugtherm_msgs PROPERTIES CXX_STANDARD 17)
 
-add_library(plugtherm_dds STATIC dds_node.cc qos_presets.cc conversions.cc mqtt_house_json.cc)
+add_library(plugtherm_dds STATIC dds_node.cc security.cc qos_presets.cc conversions.cc mqtt_house_json.cc)
 target_include_directories(plugtherm_dds PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(plugtherm_dds PUBLIC plugtherm_core plugtherm_msgs)

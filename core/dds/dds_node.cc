@@ -7,6 +7,7 @@
 #include <fastrtps/utils/IPLocator.h>
 #include <mutex>
 
+#include "core/dds/security.h"
 #include "core/util/zone_id.h"
 #include "plugthermTypeObject.h"
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
@@ -84,13 +85,18 @@ Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
   } else {
     qos = LoopbackQos(options.name);
   }
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  if (!options.security_dir.empty())
+    if (Status s = ApplySecurity(options.security_dir, options.identity, options.write_partitions, qos, publisher_qos, subscriber_qos); !s.ok())
+      return s;
   std::unique_ptr<Node> node(new Node());
   node->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
   if (node->participant_ == nullptr)
     return Status::Internal(fmt::format("dds: cannot create a participant on domain {}", options.domain_id));
-  node->publisher_ = node->participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  node->publisher_ = node->participant_->create_publisher(publisher_qos);
   if (node->publisher_ == nullptr) return Status::Internal("dds: cannot create a publisher");
-  node->subscriber_ = node->participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  node->subscriber_ = node->participant_->create_subscriber(subscriber_qos);
   if (node->subscriber_ == nullptr) return Status::Internal("dds: cannot create a subscriber");
   return node;
 }

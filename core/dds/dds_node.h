@@ -33,6 +33,11 @@ struct NodeOptions {
   int domain_id = 0;
   std::string name = "plugtherm";
   std::string profile_file;  // empty: FASTRTPS_DEFAULT_PROFILES_FILE, else the loopback default
+  // DDS-Security (core/dds/security.h): empty security_dir is off; identity names the folder's
+  // participant; write_partitions are the zones it writes for (empty: "*", every zone).
+  std::string security_dir;
+  std::string identity;
+  std::vector<std::string> write_partitions;
 };
 
 // Domain id from PLUGTHERM_DOMAIN_ID, or fallback.

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <memory>
 
+#include "core/dds/security.h"
 #include "core/util/cli_values.h"
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/cli/scenario_inputs.h"
@@ -29,6 +30,7 @@ struct RunArgs {
   int domain = -1;
   bool resume = false;
   std::string child_prefix;
+  std::string security;
 };
 
 // What makes two distributed runs the same run: every argument that changes a result.
@@ -71,6 +73,10 @@ int RunRunCommand(const RunArgs& a) {
   o.cosim.run_manifest = RunManifest(a);
   o.cosim.resume = a.resume;
   o.cosim.child_prefix = a.child_prefix;
+  o.cosim.security_dir = a.security;
+  if (!a.security.empty() && !a.distributed)
+    return Fail(Status::InvalidArgument("run: --security secures the DDS of a --distributed run"));
+  if (Status s = dds::CheckSecurityDir(a.security, dds::kSimIdentity, "run: --security"); !s.ok()) return Fail(s);
   if (!a.child_prefix.empty() && !a.distributed)
     return Fail(Status::InvalidArgument("run: --child-prefix starts the processes of a --distributed run"));
   if (a.resume && !a.distributed) return Fail(Status::InvalidArgument("run: --resume continues a --distributed run"));
@@ -116,6 +122,8 @@ void RegisterRunCommand(CLI::App& app) {
                   "distributed: words before each child's command, {child} = trainer or the zone id "
                   "(e.g. 'ip netns exec lan-{child}'; tests/lan/netns_lan.sh)")
       ->envname("PLUGTHERM_CHILD_PREFIX");
+  cmd->add_option("--security", args->security,
+                  "distributed: DDS-Security folder of deploy/security/make-pki.sh (identities sim, trainer, edge-<zone>)");
   cmd->final_callback([args] { throw CLI::RuntimeError(RunRunCommand(*args)); });
 }
 

@@ -1,4 +1,5 @@
 #include "zone_sim/distributed/cosim_link.h"
+#include "core/dds/security.h"
 #include "core/util/console.h"
 
 #include <cerrno>
@@ -56,7 +57,9 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
   if (Status s = ClaimStateDir(o); !s.ok()) return s;
   std::unique_ptr<CosimLink> link(new CosimLink(o));
 
-  auto node = dds::Node::Create({o.domain_id, "plugtherm-sim", ""});
+  std::vector<std::string> zones;
+  for (const AgentLaunch& a : agents) zones.push_back(a.zone_id);
+  auto node = dds::Node::Create({o.domain_id, "plugtherm-sim", "", o.security_dir, dds::kSimIdentity, zones});
   if (!node.ok()) return node.status();
   link->node_ = std::move(node).value();
   auto states = link->node_->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState);
@@ -82,6 +85,7 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
   const std::string domain = std::to_string(o.domain_id);
   std::vector<std::string> trainer_args{o.bin_dir + "/plugtherm-trainer", "--domain", domain, "--state-dir",
                                         o.state_dir + "/trainer", "--exit-with-parent"};
+  if (!o.security_dir.empty()) trainer_args.insert(trainer_args.end(), {"--security", o.security_dir});
   if (!o.controller_config_file.empty()) trainer_args.insert(trainer_args.end(), {"--controller-config", o.controller_config_file});
   if (!agents.empty()) trainer_args.insert(trainer_args.end(), {"--controller", control::ToString(agents.front().config.variant)});
   link->trainer_ = link->MakeChild("trainer", "plugtherm-trainer", trainer_args);
@@ -98,6 +102,7 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
     auto config_file = link->AgentConfigFile(a.zone_id);
     if (!config_file.ok()) return config_file.status();
     if (!config_file->empty()) agent_args.insert(agent_args.end(), {"--config", *config_file});
+    if (!o.security_dir.empty()) agent_args.insert(agent_args.end(), {"--security", o.security_dir});
     auto child = link->MakeChild(a.zone_id, "plugtherm-edge " + a.zone_id, agent_args);
     if (Status s = child->Start(); !s.ok()) return s;
     link->agents_[a.zone_id] = std::move(child);

@@ -41,6 +41,9 @@ struct CosimOptions {
   // replaced by "trainer" or the zone id: e.g. "ip netns exec lan-{child}" runs every process in
   // its own network namespace. ip netns exec and env exec, so the supervised pid stays the child's.
   std::string child_prefix;
+  // DDS-Security folder (core/dds/security.h): the simulator joins as "sim" with every zone's
+  // partition and passes --security to each child. Empty: off.
+  std::string security_dir;
 };
 
 struct AgentLaunch {

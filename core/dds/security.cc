@@ -1,0 +1,71 @@
+#include "core/dds/security.h"
+
+#include <filesystem>
+#include <fmt/format.h>
+
+namespace plugtherm::dds {
+namespace fs = std::filesystem;
+
+std::string EdgeIdentity(const std::string& zone_id) { return "edge-" + zone_id; }
+
+namespace {
+
+// An identity is a folder name inside DIR: no separator, no "." or "..".
+Status CheckIdentityName(const std::string& identity) {
+  if (identity.empty() || identity == "." || identity == ".." || identity.find('/') != std::string::npos)
+    return Status::InvalidArgument(fmt::format("security: identity '{}' is not a plain name", identity));
+  return Status::Ok();
+}
+
+Result<std::string> FileUri(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    return Status::NotFound(fmt::format("security: {} is missing (deploy/security/make-pki.sh makes it)", file.string()));
+  return "file://" + fs::absolute(file, ec).lexically_normal().string();
+}
+
+}  // namespace
+
+Result<std::vector<SecurityProperty>> SecurityProperties(const std::string& dir, const std::string& identity) {
+  if (dir.empty()) return Status::InvalidArgument("security: the security folder is empty");
+  if (Status s = CheckIdentityName(identity); !s.ok()) return s;
+  const fs::path root(dir), own = root / identity;
+  const std::pair<const char*, fs::path> files[] = {
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", root / "ca.cert.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", own / "cert.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", own / "key.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", root / "ca.cert.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.governance", root / "governance.p7s"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", own / "permissions.p7s"},
+  };
+  std::vector<SecurityProperty> props = {{"dds.sec.auth.plugin", "builtin.PKI-DH"},
+                                         {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+                                         {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"}};
+  for (const auto& [name, file] : files) {
+    auto uri = FileUri(file);
+    if (!uri.ok()) return uri.status();
+    props.push_back({name, *uri});
+  }
+  return props;
+}
+
+Status CheckSecurityDir(const std::string& dir, const std::string& identity, const std::string& key) {
+  if (dir.empty()) return Status::Ok();
+  auto props = SecurityProperties(dir, identity);
+  if (!props.ok()) return Status::InvalidArgument(fmt::format("{}: {}", key, props.status().message()));
+  return Status::Ok();
+}
+
+Status ApplySecurity(const std::string& dir, const std::string& identity, const std::vector<std::string>& write_partitions,
+                     eprosima::fastdds::dds::DomainParticipantQos& participant, eprosima::fastdds::dds::PublisherQos& publisher,
+                     eprosima::fastdds::dds::SubscriberQos& subscriber) {
+  auto props = SecurityProperties(dir, identity);
+  if (!props.ok()) return props.status();
+  for (const SecurityProperty& p : *props) participant.properties().properties().emplace_back(p.name, p.value);
+  if (write_partitions.empty()) publisher.partition().push_back("*");
+  for (const std::string& z : write_partitions) publisher.partition().push_back(z.c_str());
+  subscriber.partition().push_back("*");
+  return Status::Ok();
+}
+
+}  // namespace plugtherm::dds

@@ -1,0 +1,195 @@
+// DDS-Security with the files of deploy/security/make-pki.sh, on real Fast DDS participants in
+// this process (domains 202..205): who may join, read and write is what the governance and the
+// per-identity permissions say. PLUGTHERM_TEST_SECURITY_OFF=1 runs the same tests with security
+// off, which must fail them (that is how the tests were checked).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+#include <unistd.h>
+
+#include "core/dds/dds_node.h"
+#include "core/dds/security.h"
+#include "core/dds/topics.h"
+
+namespace plugtherm {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+
+class Security : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("plugtherm_pki_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    const std::string other = dir_.string() + "-other";
+    fs::remove_all(other);
+    const std::string make = std::string(PLUGTHERM_MAKE_PKI) + " " + dir_.string() + " zA zB >/dev/null";
+    const std::string bad = std::string(PLUGTHERM_BAD_IDENTITIES) + " " + dir_.string() + " " + other + " >/dev/null";
+    ASSERT_EQ(std::system(make.c_str()), 0);
+    ASSERT_EQ(std::system(bad.c_str()), 0);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(dir_);
+    fs::remove_all(dir_.string() + "-other");
+  }
+
+  static dds::NodeOptions Secure(int domain, const std::string& identity, std::vector<std::string> partitions = {},
+                                 const std::string& dir = "") {
+    dds::NodeOptions o{domain, "security-test/" + identity, ""};
+    const char* off = std::getenv("PLUGTHERM_TEST_SECURITY_OFF");
+    if (off != nullptr && std::string(off) == "1") return o;
+    o.security_dir = dir.empty() ? dir_.string() : dir;
+    o.identity = identity;
+    o.write_partitions = std::move(partitions);
+    return o;
+  }
+  static std::unique_ptr<dds::Node> Open(const dds::NodeOptions& o) {
+    auto node = dds::Node::Create(o);
+    EXPECT_TRUE(node.ok()) << node.status().ToString();
+    return node.ok() ? std::move(node).value() : nullptr;
+  }
+  template <typename T>
+  static bool Hears(dds::Reader<T>& r, milliseconds within, T& out) {
+    const auto deadline = std::chrono::steady_clock::now() + within;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (r.Take(out)) return true;
+      r.Wait(milliseconds(100));
+    }
+    return false;
+  }
+  static inline fs::path dir_;
+};
+
+msg::ModelUpdate Model(const std::string& zone) {
+  msg::ModelUpdate m;
+  m.zone_id(zone);
+  m.version(7);
+  return m;
+}
+
+msg::ZoneState State(const std::string& zone) {
+  msg::ZoneState s;
+  s.zone_id(zone);
+  s.step(1);
+  s.indoor_c(20.5);
+  return s;
+}
+
+// A participant without a certificate sees nothing of the house and is heard by no one, while
+// a certified agent on the same domain hears the trainer.
+TEST_F(Security, ParticipantWithoutCertificateIsShutOut) {
+  constexpr int kDomain = 202;
+  auto trainer = Open(Secure(kDomain, dds::kTrainerIdentity));
+  auto agent = Open(Secure(kDomain, dds::EdgeIdentity("zA"), {"zA"}));
+  auto outsider = Open({kDomain, "security-test/outsider", ""});
+  ASSERT_TRUE(trainer && agent && outsider);
+  auto models = *trainer->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  auto agent_models = *agent->MakeReader<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  auto agent_states = *agent->MakeReader<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState);
+  auto spy = *outsider->MakeReader<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  auto forged = *outsider->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState);
+  ASSERT_TRUE(models.Write(Model("zA")).ok());
+  msg::ModelUpdate heard;
+  ASSERT_TRUE(Hears(agent_models, seconds(20), heard)) << "the certified agent must hear the trainer";
+  EXPECT_EQ(heard.version(), 7u);
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(forged.Write(State("zA")).ok());
+    std::this_thread::sleep_for(milliseconds(100));
+  }
+  msg::ZoneState state;
+  EXPECT_FALSE(Hears(agent_states, seconds(1), state)) << "a sample from a participant without certificate was accepted";
+  EXPECT_FALSE(Hears(spy, seconds(1), heard)) << "a participant without certificate read the trainer's model";
+  EXPECT_EQ(spy.MatchedWriters(), 0);
+  EXPECT_EQ(forged.MatchedReaders(), 0);
+}
+
+// The dashboard reads; it cannot write a model (its permissions grant no publication).
+TEST_F(Security, DashboardCannotPublishModelUpdate) {
+  constexpr int kDomain = 203;
+  auto dash = Open(Secure(kDomain, dds::kDashIdentity));
+  auto trainer = Open(Secure(kDomain, dds::kTrainerIdentity));
+  ASSERT_TRUE(dash && trainer);
+  auto forged = dash->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  EXPECT_FALSE(forged.ok()) << "the dashboard's certificate created a ModelUpdate writer";
+  auto models = trainer->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  ASSERT_TRUE(models.ok()) << models.status().ToString();
+  auto seen = dash->MakeReader<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  ASSERT_TRUE(seen.ok()) << seen.status().ToString();
+  ASSERT_TRUE(models->Write(Model("zB")).ok());
+  msg::ModelUpdate heard;
+  dds::Reader<msg::ModelUpdate> reader = *seen;
+  EXPECT_TRUE(Hears(reader, seconds(20), heard)) << "the dashboard must read what the trainer writes";
+}
+
+// Zone A's agent writes in zone A's partition only; zone B's partition and the trainer's
+// topics are refused to it. What it writes in its own zone reaches the simulator.
+TEST_F(Security, AgentWritesForItsOwnZoneOnly) {
+  constexpr int kDomain = 204;
+  auto a_as_b = Open(Secure(kDomain, dds::EdgeIdentity("zA"), {"zB"}));
+  auto a = Open(Secure(kDomain, dds::EdgeIdentity("zA"), {"zA"}));
+  auto sim = Open(Secure(kDomain, dds::kSimIdentity, {"zA", "zB"}));
+  ASSERT_TRUE(a_as_b && a && sim);
+  auto forged = a_as_b->MakeWriter<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand);
+  EXPECT_FALSE(forged.ok()) << "zone A's certificate created a Setpoint writer in zone B's partition";
+  auto model = a->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  EXPECT_FALSE(model.ok()) << "an agent's certificate created a ModelUpdate writer";
+  auto own = a->MakeWriter<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand);
+  ASSERT_TRUE(own.ok()) << own.status().ToString();
+  auto setpoints = *sim->MakeReader<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand);
+  ASSERT_TRUE(own->WaitForReaders(1, seconds(20)));
+  msg::Setpoint sp;
+  sp.zone_id("zA");
+  sp.setpoint_c(21);
+  ASSERT_TRUE(own->Write(sp).ok());
+  msg::Setpoint heard;
+  EXPECT_TRUE(Hears(setpoints, seconds(20), heard));
+  EXPECT_EQ(heard.zone_id(), "zA");
+}
+
+// Identities the house's CA does not vouch for, or whose permissions were changed, cannot join.
+TEST_F(Security, BadIdentitiesAreRefused) {
+  constexpr int kDomain = 205;
+  for (const char* identity : {"expired", "tampered", "foreign"}) {
+    auto node = dds::Node::Create(Secure(kDomain, identity));
+    EXPECT_FALSE(node.ok()) << identity << " was accepted";
+  }
+  auto good = dds::Node::Create(Secure(kDomain, dds::kDashIdentity));
+  EXPECT_TRUE(good.ok()) << good.status().ToString();
+}
+
+// Another house's complete PKI is self-consistent, so its participant starts, but it hears
+// nothing of ours: authentication against our CA fails.
+TEST_F(Security, AnotherHouseHearsNothing) {
+  constexpr int kDomain = 205;
+  auto trainer = Open(Secure(kDomain, dds::kTrainerIdentity));
+  auto ours = Open(Secure(kDomain, dds::kDashIdentity));
+  auto theirs = Open(Secure(kDomain, dds::kDashIdentity, {}, dir_.string() + "-other"));
+  ASSERT_TRUE(trainer && ours && theirs);
+  auto models = *trainer->MakeWriter<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  auto our_reader = *ours->MakeReader<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  auto their_reader = *theirs->MakeReader<msg::ModelUpdate, msg::ModelUpdatePubSubType>(dds::kModelUpdateTopic, dds::QosPreset::kLatched);
+  ASSERT_TRUE(models.Write(Model("zA")).ok());
+  msg::ModelUpdate heard;
+  ASSERT_TRUE(Hears(our_reader, seconds(20), heard));
+  EXPECT_FALSE(Hears(their_reader, seconds(2), heard)) << "another house's dashboard read our trainer";
+}
+
+TEST(SecurityFiles, MissingFileIsNamed) {
+  const fs::path dir = fs::temp_directory_path() / ("plugtherm_pki_missing_" + std::to_string(getpid()));
+  fs::create_directories(dir / "dash");
+  auto props = dds::SecurityProperties(dir.string(), "dash");
+  ASSERT_FALSE(props.ok());
+  EXPECT_NE(props.status().message().find("ca.cert.pem"), std::string::npos) << props.status().message();
+  EXPECT_FALSE(dds::SecurityProperties(dir.string(), "../dash").ok());
+  EXPECT_TRUE(dds::CheckSecurityDir("", "dash", "security").ok()) << "empty is security off";
+  Status s = dds::CheckSecurityDir(dir.string(), "dash", "security");
+  EXPECT_NE(s.message().find("security:"), std::string::npos) << s.message();
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace plugtherm
