@@ -49,7 +49,8 @@ add_test(NAME cli.pmv_json COMMAND ${CMAKE_COMMAND}
 if(PLUGTHERM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(plugtherm-bench bench/learning_bench.cc bench/simulator_bench.cc bench/dds_bench.cc)
-  target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>")
+  target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>"
+    PLUGTHERM_MAKE_PKI="${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh")
   add_dependencies(plugtherm-bench plugtherm-edge plugtherm-trainer)
   target_link_libraries(plugtherm-bench PRIVATE plugtherm_toy plugtherm_sim benchmark::benchmark)
   target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/zone_sim/data")
@@ -76,6 +77,10 @@ add_test(NAME integration.lockstep_network COMMAND ${CMAKE_COMMAND}
 add_test(NAME integration.lockstep_paper COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=178 -DDAYS=2 -DCONTROLLER=nfq-paper
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_paper -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
+# With DDS-Security: encryption and access control change no result (DDS domain 203).
+add_test(NAME integration.lockstep_security COMMAND ${CMAKE_COMMAND}
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=203 -DDAYS=2 -DMAKE_PKI=${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_security -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 add_test(NAME integration.trainer_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_trainer_kill 172 trainer)
 add_test(NAME integration.agent_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
@@ -133,7 +138,7 @@ target_compile_definitions(plugtherm-home-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TA
   PLUGTHERM_SIM_BIN="$<TARGET_FILE:plugtherm-sim>" PLUGTHERM_SIM_DATA="${PROJECT_SOURCE_DIR}/zone_sim/data")
 add_dependencies(plugtherm-home-tests plugtherm-edge plugtherm-sim plugtherm-trainer)
 gtest_discover_tests(plugtherm-home-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
-set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.trainer_kill integration.agent_kill
+set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.lockstep_security integration.trainer_kill integration.agent_kill
   PROPERTIES RUN_SERIAL TRUE)
 add_test(NAME integration.dashboard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/dashboard.sh
   $<TARGET_FILE:plugtherm-sim> $<TARGET_FILE:plugtherm-dash> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_dashboard 175)

@@ -91,7 +91,9 @@ Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
     if (Status s = ApplySecurity(options.security_dir, options.identity, options.write_partitions, qos, publisher_qos, subscriber_qos); !s.ok())
       return s;
   std::unique_ptr<Node> node(new Node());
-  node->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
+  if (!options.security_dir.empty()) node->scopes_ = std::make_unique<WriterScopes>();
+  node->participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos, node->scopes_.get(),
+                                                   fdds::StatusMask::none());
   if (node->participant_ == nullptr)
     return Status::Internal(fmt::format("dds: cannot create a participant on domain {}", options.domain_id));
   node->publisher_ = node->participant_->create_publisher(publisher_qos);

@@ -25,6 +25,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include "core/dds/qos_presets.h"
+#include "core/dds/security.h"
 #include "core/util/status.h"
 
 namespace plugtherm::dds {
@@ -66,12 +67,14 @@ class Writer {
 template <typename T>
 class Reader {
  public:
-  explicit Reader(eprosima::fastdds::dds::DataReader* r) : reader_(r) {}
+  // scopes: with security on, the writers' zones (a sample for another zone is skipped).
+  explicit Reader(eprosima::fastdds::dds::DataReader* r, const WriterScopes* scopes = nullptr) : reader_(r), scopes_(scopes) {}
   // Takes the next valid sample, skipping disposals; false when none is waiting.
   bool Take(T& out) {
     eprosima::fastdds::dds::SampleInfo info;
     while (reader_->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
-      if (info.valid_data) return true;
+      if (info.valid_data && (scopes_ == nullptr || scopes_->Allows(info.sample_identity.writer_guid(), out.zone_id())))
+        return true;
     }
     return false;
   }
@@ -87,6 +90,7 @@ class Reader {
 
  private:
   eprosima::fastdds::dds::DataReader* reader_;
+  const WriterScopes* scopes_;
 };
 
 class Node {
@@ -111,7 +115,7 @@ class Node {
     if (!t.ok()) return t.status();
     auto* r = subscriber_->create_datareader(*t, ReaderQos(preset));
     if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + topic);
-    return Reader<T>(r);
+    return Reader<T>(r, scopes_.get());
   }
   // A reader that receives only the samples whose zone_id equals `zone_id` (a content-filtered
   // topic, filtered at the writers), so N agents on one domain do not each receive N zones.
@@ -123,7 +127,7 @@ class Node {
     if (!f.ok()) return f.status();
     auto* r = subscriber_->create_datareader(*f, ReaderQos(preset));
     if (r == nullptr) return Status::Internal("dds: cannot create a filtered reader on " + topic);
-    return Reader<T>(r);
+    return Reader<T>(r, scopes_.get());
   }
   eprosima::fastdds::dds::DomainParticipant* participant() { return participant_; }
 
@@ -138,6 +142,7 @@ class Node {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::vector<eprosima::fastdds::dds::Topic*> topics_;
   std::vector<eprosima::fastdds::dds::ContentFilteredTopic*> filters_;
+  std::unique_ptr<WriterScopes> scopes_;  // security on only; outlives the participant
 };
 
 template <typename T>

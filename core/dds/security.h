@@ -10,12 +10,19 @@
 // Zone scoping: permissions grant writing by topic and partition, so with security on every
 // writer is in the partitions of the zones it writes for (an edge agent: its own zone; the
 // simulator: every zone; the trainer: "*", all of them), and every reader is in "*". Content
-// filters on zone_id work as before. Without security no partition is set (the default
-// partition), so a run without --security is unchanged.
+// filters on zone_id work as before. Access control refuses a writer in a partition its signed
+// permissions do not grant, locally and at every remote reader; WriterScopes then refuses a
+// sample whose zone_id is not among its writer's partitions, so zone A's agent cannot speak for
+// zone B in a sample either. Without security no partition is set (the default partition), so a
+// run without --security is unchanged.
 #pragma once
 
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
+
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -51,5 +58,21 @@ Status CheckSecurityDir(const std::string& dir, const std::string& identity, con
 Status ApplySecurity(const std::string& dir, const std::string& identity, const std::vector<std::string>& write_partitions,
                      eprosima::fastdds::dds::DomainParticipantQos& participant, eprosima::fastdds::dds::PublisherQos& publisher,
                      eprosima::fastdds::dds::SubscriberQos& subscriber);
+
+// With security on, the zones each writer may speak for: its publisher's partitions, learnt from
+// discovery (which Fast DDS notifies before it pairs the writer with any reader, and only for
+// writers whose permissions allowed those partitions). A participant's listener.
+class WriterScopes : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+  // True when `writer` is in a partition that names (or matches, "*") zone_id. A writer not
+  // discovered is refused.
+  bool Allows(const eprosima::fastrtps::rtps::GUID_t& writer, const std::string& zone_id) const;
+
+ private:
+  mutable std::mutex mu_;
+  std::map<eprosima::fastrtps::rtps::GUID_t, std::vector<std::string>> partitions_;
+};
 
 }  // namespace plugtherm::dds

@@ -1,17 +1,20 @@
 // plugtherm-bench, distributed part (real processes over loopback DDS):
-//   BM_StateToSetpoint  ZoneState published -> Setpoint received from a live plugtherm-edge,
-//                       one round trip per iteration (manual time); median and p99 as counters
-//   BM_EdgeResidentMemory  VmRSS of that plugtherm-edge with its DDS entities
+//   BM_StateToSetpoint/S  ZoneState published -> Setpoint received from a live plugtherm-edge,
+//                       one round trip per iteration (manual time); median and p99 as counters;
+//                       S = 1: with DDS-Security (deploy/security/make-pki.sh, encrypted topics)
+//   BM_EdgeResidentMemory/S  VmRSS of that plugtherm-edge with its DDS entities
 //   BM_LockstepZones/N  a lockstep day of N zones (trainer + N agents): zone-steps per second
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "core/dds/dds_node.h"
+#include "core/dds/security.h"
 #include "core/dds/topics.h"
 #include "core/util/clock.h"
 #include "zone_sim/distributed/child_process.h"
@@ -29,17 +32,25 @@ struct LiveAgent {
   std::optional<dds::Reader<msg::Setpoint>> setpoints;
   int64_t step = 0;
 
-  explicit LiveAgent(int domain) {
+  // secure: the agent and this side (as the simulator) with their identities of a fresh PKI.
+  LiveAgent(int domain, bool secure) {
     dir = std::filesystem::temp_directory_path() / ("plugtherm_bench_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
-    agent = std::make_unique<distributed::ChildProcess>(
-        "plugtherm-edge",
-        std::vector<std::string>{PLUGTHERM_EDGE_BIN, "--zone", "bench", "--domain", std::to_string(domain), "--state-dir",
-                                 (dir / "edge").string(), "--lockstep"},
-        (dir / "edge.log").string());
+    std::vector<std::string> args{PLUGTHERM_EDGE_BIN, "--zone", "bench", "--domain", std::to_string(domain), "--state-dir",
+                                  (dir / "edge").string(), "--lockstep"};
+    dds::NodeOptions options{domain, "bench", ""};
+    if (secure) {
+      const std::string pki = (dir / "pki").string();
+      if (std::system((std::string(PLUGTHERM_MAKE_PKI) + " " + pki + " bench >/dev/null").c_str()) != 0) std::abort();
+      args.insert(args.end(), {"--security", pki});
+      options.security_dir = pki;
+      options.identity = dds::kSimIdentity;
+      options.write_partitions = {"bench"};
+    }
+    agent = std::make_unique<distributed::ChildProcess>("plugtherm-edge", args, (dir / "edge.log").string());
     if (!agent->Start().ok()) std::abort();
-    node = std::move(dds::Node::Create({domain, "bench", ""})).value();
+    node = std::move(dds::Node::Create(options)).value();
     states.emplace(*node->MakeWriter<msg::ZoneState, msg::ZoneStatePubSubType>(dds::kZoneStateTopic, dds::QosPreset::kLatestState));
     setpoints.emplace(*node->MakeReader<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand));
     states->WaitForReaders(1, std::chrono::seconds(20));
@@ -78,7 +89,8 @@ double Percentile(std::vector<double> v, double p) {
 }
 
 void BM_StateToSetpoint(benchmark::State& state) {
-  LiveAgent live(181);
+  const bool secure = state.range(0) == 1;
+  LiveAgent live(secure ? 204 : 181, secure);
   for (int i = 0; i < 50; ++i) live.RoundTrip();  // warm up discovery and caches
   std::vector<double> samples;
   for (auto _ : state) {
@@ -91,7 +103,7 @@ void BM_StateToSetpoint(benchmark::State& state) {
   state.counters["median_us"] = Percentile(samples, 0.5);
   state.counters["p99_us"] = Percentile(samples, 0.99);
 }
-BENCHMARK(BM_StateToSetpoint)->UseManualTime()->Iterations(2000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StateToSetpoint)->Arg(0)->Arg(1)->UseManualTime()->Iterations(2000)->Unit(benchmark::kMicrosecond);
 
 double RssMb(pid_t pid) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
@@ -101,12 +113,13 @@ double RssMb(pid_t pid) {
 }
 
 void BM_EdgeResidentMemory(benchmark::State& state) {
-  LiveAgent live(182);
+  const bool secure = state.range(0) == 1;
+  LiveAgent live(secure ? 205 : 182, secure);
   for (int i = 0; i < 200; ++i) live.RoundTrip();
   for (auto _ : state) benchmark::DoNotOptimize(live.RoundTrip());
   state.counters["rss_mb"] = RssMb(live.agent->pid());
 }
-BENCHMARK(BM_EdgeResidentMemory)->Iterations(10);
+BENCHMARK(BM_EdgeResidentMemory)->Arg(0)->Arg(1)->Iterations(10);
 
 void BM_LockstepZones(benchmark::State& state) {
   static auto building = building::LoadBuildingSpec(PLUGTHERM_BENCH_DATA_DIR "/buildings/athens_office.toml");

@@ -2,7 +2,8 @@
 # lockstep) with the same seed gives the same KPIs, bit for bit, and the trainer service answered
 # every retrain (the agents' local fallback gives the same bits, so equal KPIs alone prove
 # nothing about the trainer). -DCONTROLLER_TOML="..." runs both with those controller keys
-# ("|" separates lines), -DCONTROLLER=nfq-paper the paper's controller.
+# ("|" separates lines), -DCONTROLLER=nfq-paper the paper's controller, -DMAKE_PKI=make-pki.sh the
+# distributed run with DDS-Security (--security, every process with its own identity).
 set(B ${DATA}/buildings/athens_office.toml)
 set(W ${DATA}/weather/GRC_Athens.167160_IWEC.epw)
 if(NOT DEFINED DAYS)
@@ -23,7 +24,15 @@ execute_process(COMMAND ${SIM} ${ARGS} --json ${OUT}/inproc.json RESULT_VARIABLE
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "in-process run failed: ${err}")
 endif()
-execute_process(COMMAND ${SIM} ${ARGS} --json ${OUT}/dist.json --distributed --domain ${DOMAIN} --state-dir ${OUT}/state
+set(SECURE_ARGS)
+if(DEFINED MAKE_PKI)
+  execute_process(COMMAND ${MAKE_PKI} ${OUT}/pki zone0 zone1 RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "make-pki.sh failed: ${err}")
+  endif()
+  set(SECURE_ARGS --security ${OUT}/pki)
+endif()
+execute_process(COMMAND ${SIM} ${ARGS} --json ${OUT}/dist.json --distributed --domain ${DOMAIN} --state-dir ${OUT}/state ${SECURE_ARGS}
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "distributed run failed: ${err}")

@@ -150,6 +150,30 @@ TEST_F(Security, AgentWritesForItsOwnZoneOnly) {
   EXPECT_EQ(heard.zone_id(), "zA");
 }
 
+// In its own partition, zone A's agent still cannot speak for zone B in a sample: the reader
+// skips a sample whose zone_id is not among its writer's partitions (dds::WriterScopes).
+TEST_F(Security, SampleForAnotherZoneIsSkipped) {
+  constexpr int kDomain = 204;
+  auto a = Open(Secure(kDomain, dds::EdgeIdentity("zA"), {"zA"}));
+  auto sim = Open(Secure(kDomain, dds::kSimIdentity, {"zA", "zB"}));
+  ASSERT_TRUE(a && sim);
+  auto own = *a->MakeWriter<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand);
+  auto setpoints = *sim->MakeReader<msg::Setpoint, msg::SetpointPubSubType>(dds::kSetpointTopic, dds::QosPreset::kCommand);
+  ASSERT_TRUE(own.WaitForReaders(1, seconds(20)));
+  msg::Setpoint forged;
+  forged.zone_id("zB");
+  forged.setpoint_c(30);
+  msg::Setpoint genuine;
+  genuine.zone_id("zA");
+  genuine.setpoint_c(21);
+  ASSERT_TRUE(own.Write(forged).ok());
+  ASSERT_TRUE(own.Write(genuine).ok());
+  msg::Setpoint heard;
+  ASSERT_TRUE(Hears(setpoints, seconds(20), heard));
+  EXPECT_EQ(heard.zone_id(), "zA") << "zone A's agent set zone B's set-point";
+  EXPECT_FALSE(Hears(setpoints, seconds(1), heard)) << "a further sample arrived: " << heard.zone_id();
+}
+
 // Identities the house's CA does not vouch for, or whose permissions were changed, cannot join.
 TEST_F(Security, BadIdentitiesAreRefused) {
   constexpr int kDomain = 205;
