@@ -154,6 +154,7 @@ TEST(AgentConfig, EveryBadValueIsRefusedByName) {
       {zone + "seed = -1", "seed"},
       {zone + "stale_periods = 0", "stale_periods"},
       {zone + "nfq_epochs = 2.5", "nfq_epochs"},
+      {zone + "security_dir = \"/nonexistent/plugtherm-security\"", "security_dir"},
       {"zone_id = \"a'b\"", "zone_id"},
       {"zone_id = \"" + std::string(300, 'z') + "\"", "zone_id of 300 characters"},
   };
@@ -181,6 +182,10 @@ TEST(AgentConfig, FlagValuesPassTheSameRule) {
   bad = c;
   bad.controller.occupied_from_hour = 30;
   EXPECT_NE(ValidateAgentConfig(bad).message().find("occupied_from_hour"), std::string::npos);
+  bad = c;
+  bad.security_dir = "/nonexistent/plugtherm-security";  // --security: names the missing file
+  EXPECT_NE(ValidateAgentConfig(bad).message().find("/nonexistent/plugtherm-security/ca.cert.pem"), std::string::npos)
+      << ValidateAgentConfig(bad).message();
 }
 
 }  // namespace
