@@ -53,7 +53,13 @@ Result<std::vector<SecurityProperty>> SecurityProperties(const std::string& dir,
 Status CheckSecurityDir(const std::string& dir, const std::string& identity, const std::string& key) {
   if (dir.empty()) return Status::Ok();
   auto props = SecurityProperties(dir, identity);
-  if (!props.ok()) return Status::InvalidArgument(fmt::format("{}: {}", key, props.status().message()));
+  if (!props.ok()) {
+    // The key names the subject: "edge: security_dir: /x/ca.cert.pem is missing", not "...: security: ...".
+    std::string message = props.status().message();
+    const std::string prefix = "security: ";
+    if (message.rfind(prefix, 0) == 0) message.erase(0, prefix.size());
+    return Status::InvalidArgument(fmt::format("{}: {}", key, message));
+  }
   return Status::Ok();
 }
 

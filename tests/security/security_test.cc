@@ -211,7 +211,7 @@ TEST(SecurityFiles, MissingFileIsNamed) {
   EXPECT_FALSE(dds::SecurityProperties(dir.string(), "../dash").ok());
   EXPECT_TRUE(dds::CheckSecurityDir("", "dash", "security").ok()) << "empty is security off";
   Status s = dds::CheckSecurityDir(dir.string(), "dash", "security");
-  EXPECT_NE(s.message().find("security:"), std::string::npos) << s.message();
+  EXPECT_EQ(s.message().rfind("security: " + (dir / "ca.cert.pem").string() + " is missing", 0), 0u) << s.message();
   fs::remove_all(dir);
 }
 
