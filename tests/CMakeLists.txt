@@ -49,7 +49,8 @@ add_test(NAME cli.pmv_json COMMAND ${CMAKE_COMMAND}
 if(PLUGTHERM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(plugtherm-bench bench/learning_bench.cc bench/simulator_bench.cc bench/dds_bench.cc)
-  target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>")
+  target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>"
+    PLUGTHERM_MAKE_PKI="${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh")
   add_dependencies(plugtherm-bench plugtherm-edge plugtherm-trainer)
   target_link_libraries(plugtherm-bench PRIVATE plugtherm_toy plugtherm_sim benchmark::benchmark)
   target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/zone_sim/data")
@@ -76,6 +77,10 @@ add_test(NAME integration.lockstep_network COMMAND ${CMAKE_COMMAND}
 add_test(NAME integration.lockstep_paper COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=178 -DDAYS=2 -DCONTROLLER=nfq-paper
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_paper -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
+# With DDS-Security: encryption and access control change no result (DDS domain 203).
+add_test(NAME integration.lockstep_security COMMAND ${CMAKE_COMMAND}
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=203 -DDAYS=2 -DMAKE_PKI=${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_security -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 add_test(NAME integration.trainer_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_trainer_kill 172 trainer)
 add_test(NAME integration.agent_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
@@ -107,6 +112,13 @@ target_compile_definitions(plugtherm-integration-tests PRIVATE PLUGTHERM_EDGE_BI
 add_dependencies(plugtherm-integration-tests plugtherm-edge plugtherm-trainer)
 gtest_discover_tests(plugtherm-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
+# DDS-Security with make-pki.sh's files (DDS domains 202..205).
+add_executable(plugtherm-security-tests security/security_test.cc)
+target_link_libraries(plugtherm-security-tests PRIVATE plugtherm_dds GTest::gtest_main)
+target_compile_definitions(plugtherm-security-tests PRIVATE PLUGTHERM_MAKE_PKI="${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh"
+  PLUGTHERM_BAD_IDENTITIES="${CMAKE_CURRENT_SOURCE_DIR}/security/bad_identities.sh")
+gtest_discover_tests(plugtherm-security-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+
 # The halves of armel.crossarch, built for both architectures (scripts/build-pi.sh builds it too).
 add_executable(plugtherm-crossarch crossarch/crossarch_tool.cc)
 target_link_libraries(plugtherm-crossarch PRIVATE plugtherm_core)
@@ -127,7 +139,7 @@ target_compile_definitions(plugtherm-home-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TA
   PLUGTHERM_SIM_BIN="$<TARGET_FILE:plugtherm-sim>" PLUGTHERM_SIM_DATA="${PROJECT_SOURCE_DIR}/zone_sim/data")
 add_dependencies(plugtherm-home-tests plugtherm-edge plugtherm-sim plugtherm-trainer)
 gtest_discover_tests(plugtherm-home-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
-set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.trainer_kill integration.agent_kill
+set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.lockstep_security integration.trainer_kill integration.agent_kill
   PROPERTIES RUN_SERIAL TRUE)
 add_test(NAME integration.dashboard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/dashboard.sh
   $<TARGET_FILE:plugtherm-sim> $<TARGET_FILE:plugtherm-dash> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_dashboard 175)

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/dds/fastdds_qos.h"
+#include "core/dds/fastdds_security.h"
 #include "core/dds/type_support.h"
 #include "core/util/zone_id.h"
 #include "plugthermTypeObject.h"
@@ -33,6 +34,7 @@ struct WriterEntity {
 };
 struct ReaderEntity {
   fdds::DataReader* reader;
+  const WriterScopes* scopes;  // null with security off
 };
 
 Result<std::string> RegisterType(fdds::DomainParticipant* participant, fdds::TopicDataType* type) {
@@ -124,6 +126,8 @@ struct Node::Impl {
   std::vector<fdds::ContentFilteredTopic*> filters;
   std::vector<std::unique_ptr<detail::WriterEntity>> writers;
   std::vector<std::unique_ptr<detail::ReaderEntity>> readers;
+  // Security on only: the participant's listener (~Impl deletes the participant first).
+  std::unique_ptr<WriterScopes> scopes;
 
   ~Impl();
   Result<fdds::Topic*> TopicFor(const std::string& name, fdds::TopicDataType* type);
@@ -139,16 +143,24 @@ Node::~Node() = default;
 
 Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
   if (Status s = ValidateDomainId(options.domain_id); !s.ok()) return s;
-  auto qos = ParticipantQos(options);
-  if (!qos.ok()) return qos.status();
+  auto profile_qos = ParticipantQos(options);
+  if (!profile_qos.ok()) return profile_qos.status();
+  fdds::DomainParticipantQos qos = *profile_qos;
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
   auto impl = std::make_unique<Impl>();
+  if (!options.security_dir.empty()) {
+    Status s = ApplySecurity(options.security_dir, options.identity, options.write_partitions, qos, publisher_qos, subscriber_qos);
+    if (!s.ok()) return s;
+    impl->scopes = std::make_unique<WriterScopes>();
+  }
   impl->participant = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<fdds::DomainId_t>(options.domain_id), *qos);
+      static_cast<fdds::DomainId_t>(options.domain_id), qos, impl->scopes.get(), fdds::StatusMask::none());
   if (impl->participant == nullptr)
     return Status::Internal(fmt::format("dds: cannot create a participant on domain {}", options.domain_id));
-  impl->publisher = impl->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  impl->publisher = impl->participant->create_publisher(publisher_qos);
   if (impl->publisher == nullptr) return Status::Internal("dds: cannot create a publisher");
-  impl->subscriber = impl->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  impl->subscriber = impl->participant->create_subscriber(subscriber_qos);
   if (impl->subscriber == nullptr) return Status::Internal("dds: cannot create a subscriber");
   return std::unique_ptr<Node>(new Node(std::move(impl)));
 }
@@ -210,7 +222,7 @@ Result<detail::ReaderEntity*> Node::Impl::NewReader(const std::string& topic, fd
   }
   fdds::DataReader* r = subscriber->create_datareader(description, ReaderQos(preset));
   if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + description->get_name());
-  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r}));
+  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r, scopes.get()}));
   return readers.back().get();
 }
 
@@ -261,8 +273,10 @@ bool Writer<T>::WaitForReaders(int n, std::chrono::milliseconds timeout) const {
 template <typename T>
 bool Reader<T>::Take(T& out) {
   fdds::SampleInfo info;
+  const WriterScopes* scopes = entity_->scopes;
   while (entity_->reader->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
-    if (info.valid_data) return true;
+    if (!info.valid_data) continue;
+    if (scopes == nullptr || scopes->Allows(info.sample_identity.writer_guid(), out.zone_id())) return true;
   }
   return false;
 }

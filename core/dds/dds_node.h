@@ -13,6 +13,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/dds/domain.h"
 #include "core/dds/topics.h"
@@ -24,6 +25,11 @@ struct NodeOptions {
   int domain_id = 0;  // 0..kMaxDomainId (domain.h)
   std::string name = "plugtherm";
   std::string profile_file;  // empty: FASTRTPS_DEFAULT_PROFILES_FILE, else the loopback default
+  // DDS-Security (core/dds/security.h): empty security_dir is off; identity names the folder's
+  // participant; write_partitions are the zones it writes for (empty: "*", every zone).
+  std::string security_dir;
+  std::string identity;
+  std::vector<std::string> write_partitions;
 };
 
 namespace detail {
@@ -50,7 +56,8 @@ class Writer {
 template <typename T>
 class Reader {
  public:
-  // Takes the next valid sample, skipping disposals; false when none is waiting.
+  // Takes the next valid sample, skipping disposals and, with security on, samples whose zone_id
+  // is not among their writer's partitions; false when none is waiting.
   bool Take(T& out);
   // Blocks until a sample is unread or the timeout passes.
   bool Wait(std::chrono::milliseconds timeout);
