@@ -54,7 +54,7 @@ TEST(ReceivedValues, SamplesBreakingTheirRuleAreRefusedAndCounted) {
     const msg::ZoneState s = State(step, FromCivil(2021, 1, 4, 8, 0) + step * 600);
     msg::AgentStatus st;
     for (int i = 0; i < 40; ++i) {
-      states.Write(s);
+      if (Status w = states.Write(s); !w.ok()) ADD_FAILURE() << w.message();
       status.Wait(std::chrono::milliseconds(500));
       while (status.Take(st))
         if (st.step() == step) return st;
