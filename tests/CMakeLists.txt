@@ -36,12 +36,15 @@ add_executable(plugtherm-sim-tests
   ../zone_sim/zone/zone_test.cc
   ../zone_sim/experiment/bestest_test.cc
   ../zone_sim/experiment/season_run_test.cc
-  ../zone_sim/distributed/child_process_test.cc
   ../zone_sim/experiment/report_test.cc
 )
+# The physics and the in-process runs build and test without Fast DDS: plugtherm_sim alone.
 target_link_libraries(plugtherm-sim-tests PRIVATE plugtherm_sim GTest::gtest_main)
 target_compile_definitions(plugtherm-sim-tests PRIVATE PLUGTHERM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/zone_sim/data")
 gtest_discover_tests(plugtherm-sim-tests DISCOVERY_TIMEOUT 60)
+add_executable(plugtherm-sim-distributed-tests ../zone_sim/distributed/child_process_test.cc)
+target_link_libraries(plugtherm-sim-distributed-tests PRIVATE plugtherm_sim_distributed GTest::gtest_main)
+gtest_discover_tests(plugtherm-sim-distributed-tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME cli.pmv_json COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/pmv_cli_test.cmake)
@@ -51,7 +54,7 @@ if(PLUGTHERM_BUILD_BENCH)
   add_executable(plugtherm-bench bench/learning_bench.cc bench/simulator_bench.cc bench/dds_bench.cc)
   target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>")
   add_dependencies(plugtherm-bench plugtherm-edge plugtherm-trainer)
-  target_link_libraries(plugtherm-bench PRIVATE plugtherm_toy plugtherm_sim benchmark::benchmark)
+  target_link_libraries(plugtherm-bench PRIVATE plugtherm_toy plugtherm_sim_distributed benchmark::benchmark)
   target_compile_definitions(plugtherm-bench PRIVATE PLUGTHERM_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/zone_sim/data")
   # The learning benchmarks alone (core only, no simulator, no DDS): what the Pi build measures.
   add_executable(plugtherm-learning-bench bench/learning_bench.cc)
@@ -100,7 +103,7 @@ add_test(NAME integration.fault_campaign COMMAND ${PROJECT_SOURCE_DIR}/scripts/f
 set_tests_properties(integration.fault_campaign PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 
 add_executable(plugtherm-integration-tests integration/model_rejection_test.cc integration/received_values_test.cc)
-target_link_libraries(plugtherm-integration-tests PRIVATE plugtherm_sim GTest::gtest_main ZLIB::ZLIB)
+target_link_libraries(plugtherm-integration-tests PRIVATE plugtherm_sim_distributed GTest::gtest_main ZLIB::ZLIB)
 target_compile_definitions(plugtherm-integration-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>"
   PLUGTHERM_TRAINER_BIN="$<TARGET_FILE:plugtherm-trainer>")
 add_dependencies(plugtherm-integration-tests plugtherm-edge plugtherm-trainer)
@@ -121,7 +124,7 @@ gtest_discover_tests(plugtherm-edge-tests DISCOVERY_TIMEOUT 60)
 # simulator as the house over MQTT (plugtherm-sim run --mqtt, DDS domain 185).
 add_executable(plugtherm-home-tests integration/home_mqtt_test.cc integration/mqtt_house_test.cc)
 target_include_directories(plugtherm-home-tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(plugtherm-home-tests PRIVATE plugtherm_edge plugtherm_sim GTest::gtest_main)
+target_link_libraries(plugtherm-home-tests PRIVATE plugtherm_edge plugtherm_sim_distributed GTest::gtest_main)
 target_compile_definitions(plugtherm-home-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>"
   PLUGTHERM_SIM_BIN="$<TARGET_FILE:plugtherm-sim>" PLUGTHERM_SIM_DATA="${PROJECT_SOURCE_DIR}/zone_sim/data")
 add_dependencies(plugtherm-home-tests plugtherm-edge plugtherm-sim plugtherm-trainer)

@@ -19,12 +19,19 @@ add_library(plugtherm_sim STATIC
   controllers/controller_factory.cc
   controllers/nfq_zone_controller.cc
   controllers/oracle_controller.cc
+)
+find_package(Threads REQUIRED)
+# The physics, the controllers and the in-process runs: no Fast DDS (nor MQTT) here.
+target_link_libraries(plugtherm_sim PUBLIC plugtherm_core PkgConfig::TOMLPP Threads::Threads)
+
+# The layer above: the same runs with an edge agent per zone over DDS (run --distributed).
+add_library(plugtherm_sim_distributed STATIC
   distributed/child_process.cc
   distributed/cosim_link.cc
   distributed/remote_zone_controller.cc
+  distributed/distributed_run.cc
 )
-find_package(Threads REQUIRED)
-target_link_libraries(plugtherm_sim PUBLIC plugtherm_core plugtherm_dds plugtherm_mqtt PkgConfig::TOMLPP Threads::Threads)
+target_link_libraries(plugtherm_sim_distributed PUBLIC plugtherm_sim plugtherm_dds plugtherm_mqtt)
 
 add_executable(plugtherm-sim
   cli/main.cc
@@ -38,4 +45,4 @@ add_executable(plugtherm-sim
   cli/compare_command.cc
 )
 target_compile_definitions(plugtherm-sim PRIVATE PLUGTHERM_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(plugtherm-sim PRIVATE plugtherm_sim plugtherm_toy CLI11::CLI11)
+target_link_libraries(plugtherm-sim PRIVATE plugtherm_sim_distributed plugtherm_toy CLI11::CLI11)

@@ -15,7 +15,7 @@
 #include "core/dds/topics.h"
 #include "core/util/clock.h"
 #include "zone_sim/distributed/child_process.h"
-#include "zone_sim/experiment/season_run.h"
+#include "zone_sim/distributed/distributed_run.h"
 #include "zone_sim/weather/epw.h"
 
 namespace plugtherm {
@@ -121,10 +121,10 @@ void BM_LockstepZones(benchmark::State& state) {
     o.days = 1;
     o.zones = static_cast<int>(state.range(0));
     o.controller = *controllers::ParseControllerSpec("nfq");
-    o.distributed = true;
-    o.cosim.domain_id = 183;
-    o.cosim.bin_dir = std::filesystem::path(PLUGTHERM_EDGE_BIN).parent_path().string();
-    auto r = experiment::RunSeason(o);
+    distributed::CosimOptions cosim;
+    cosim.domain_id = 183;
+    cosim.bin_dir = std::filesystem::path(PLUGTHERM_EDGE_BIN).parent_path().string();
+    auto r = distributed::RunDistributedSeason(o, cosim);
     if (!r.ok()) {
       state.SkipWithError(r.status().ToString().c_str());
       return;

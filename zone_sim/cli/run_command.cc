@@ -7,6 +7,7 @@
 #include "core/util/cli_values.h"
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/cli/scenario_inputs.h"
+#include "zone_sim/distributed/distributed_run.h"
 #include "zone_sim/experiment/report.h"
 #include "core/util/console.h"
 
@@ -62,19 +63,20 @@ int RunRunCommand(const RunArgs& a) {
   o.config.tradeoff = a.tradeoff;
   o.config.seed = a.seed;
   o.record_trajectory = !a.csv.empty();
-  o.distributed = a.distributed || !a.mqtt.empty();
-  o.cosim.mqtt_url = a.mqtt;
-  o.cosim.state_dir = a.state_dir;
-  o.cosim.domain_id = a.domain;
-  o.cosim.bin_dir = ExecutableDir();
-  o.cosim.controller_config_file = a.scenario.controller_config;
-  o.cosim.run_manifest = RunManifest(a);
-  o.cosim.resume = a.resume;
-  o.cosim.child_prefix = a.child_prefix;
+  distributed::CosimOptions cosim;
+  cosim.mqtt_url = a.mqtt;
+  cosim.state_dir = a.state_dir;
+  cosim.domain_id = a.domain;
+  cosim.bin_dir = ExecutableDir();
+  cosim.controller_config_file = a.scenario.controller_config;
+  cosim.run_manifest = RunManifest(a);
+  cosim.resume = a.resume;
+  cosim.child_prefix = a.child_prefix;
   if (!a.child_prefix.empty() && !a.distributed)
     return Fail(Status::InvalidArgument("run: --child-prefix starts the processes of a --distributed run"));
   if (a.resume && !a.distributed) return Fail(Status::InvalidArgument("run: --resume continues a --distributed run"));
-  auto r = experiment::RunSeason(o);
+  const bool distributed = a.distributed || !a.mqtt.empty();
+  auto r = distributed ? distributed::RunDistributedSeason(o, cosim) : experiment::RunSeason(o);
   if (!r.ok()) return Fail(r.status());
   const nlohmann::json j = experiment::RunToJson(o, *r);
   if (Status s = experiment::WriteJson(a.json, j); !s.ok()) return Fail(s);

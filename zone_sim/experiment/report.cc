@@ -30,8 +30,8 @@ nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {
   j["building"] = o.building->name;
   j["weather"] = o.weather->epw().name;
   j["wall_seconds"] = r.wall_seconds;
-  j["distributed"] = o.distributed;
-  if (o.distributed) {
+  j["distributed"] = r.distributed;
+  if (r.distributed) {
     j["setpoint_misses"] = r.setpoint_misses;
     j["restarts"] = r.restarts;
   }

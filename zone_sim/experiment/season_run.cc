@@ -6,7 +6,6 @@
 
 #include "core/util/random.h"
 #include "zone_sim/zone/drivers.h"
-#include "zone_sim/distributed/remote_zone_controller.h"
 #include "zone_sim/zone/zone.h"
 
 namespace plugtherm::experiment {
@@ -105,18 +104,10 @@ const char* ToString(Season s) { return s == Season::kWinter ? "winter" : "summe
 int64_t SeasonStartSecond(Season s) { return s == Season::kWinter ? 0 : 151LL * 86400; }
 int SeasonDays(Season s) { return s == Season::kWinter ? 90 : 92; }
 
-Result<RunResult> RunSeason(const RunOptions& o) {
-  const auto wall_start = std::chrono::steady_clock::now();
+Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& o) {
   if (o.building == nullptr || o.weather == nullptr) return Status::InvalidArgument("run: building and weather are required");
   if (o.zones < 1 || o.zones > 1024) return Status::InvalidArgument(fmt::format("run: --zones {} outside 1..1024", o.zones));
-  const int season_days = SeasonDays(o.season);
-  const int days = o.days > 0 ? std::min(o.days, season_days) : season_days;
   const building::BuildingSpec& b = *o.building;
-  const int64_t steps_per_day = 86400 / kStepSeconds;
-  const int64_t warmup_steps = kWarmupDays * steps_per_day;
-  const int64_t start = SeasonStartSecond(o.season) - warmup_steps * kStepSeconds + weather::kSecondsPerYear;
-  const zone::Drivers drivers = zone::BuildDrivers(b, *o.weather, start, warmup_steps + days * steps_per_day, kStepSeconds);
-
   control::ControllerConfig config = o.config;
   if (b.occupied_schedule) {
     config.occupied_from_hour = b.occupancy.from_hour;
@@ -128,39 +119,58 @@ Result<RunResult> RunSeason(const RunOptions& o) {
   if (config.period_s != kStepSeconds)
     return Status::InvalidArgument(
         fmt::format("run: period_s = {} but the simulator steps {} s (set period_s = {})", config.period_s, kStepSeconds, kStepSeconds));
-  if (o.distributed && o.controller.kind != controllers::ControllerSpec::Kind::kNfq)
-    return Status::InvalidArgument("run: --distributed runs the learning controller (nfq) only");
-  std::vector<control::ControllerConfig> zone_configs;
-  std::vector<distributed::AgentLaunch> launches;
+  std::vector<ZoneSetup> zones;
   for (int i = 0; i < o.zones; ++i) {
     control::ControllerConfig zc = config;
     zc.seed = o.seed + static_cast<uint64_t>(i) * 7919;
-    zone_configs.push_back(zc);
-    launches.push_back({fmt::format("zone{}", i), zc});
+    zones.push_back({fmt::format("zone{}", i), zc});
   }
-  std::unique_ptr<distributed::CosimLink> link;
-  if (o.distributed) {
-    auto l = distributed::CosimLink::Start(o.cosim, launches);
-    if (!l.ok()) return l.status();
-    link = std::move(l).value();
+  return zones;
+}
+
+namespace {
+
+// Controllers in this process; NFQ books as files under book_dir, or in memory.
+class InProcessHost final : public ControllerHost {
+ public:
+  explicit InProcessHost(const RunOptions& o) : o_(o) {}
+  Result<std::unique_ptr<controllers::ZoneController>> Make(const ZoneSetup& z) override {
+    const std::string book = o_.book_dir.empty() ? ":memory:" : fmt::format("{}/{}.book.sqlite", o_.book_dir, z.zone_id);
+    return controllers::MakeController(o_.controller, z.config, z.zone_id, book);
   }
+  Status status() const override { return Status::Ok(); }
+  Status Finish() override { return Status::Ok(); }
+
+ private:
+  const RunOptions& o_;
+};
+
+}  // namespace
+
+Result<RunResult> RunSeason(const RunOptions& o, ControllerHost* host) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto planned = PlanZones(o);
+  if (!planned.ok()) return planned.status();
+  const std::vector<ZoneSetup>& setups = *planned;
+  InProcessHost in_process(o);
+  if (host == nullptr) host = &in_process;
+  const int season_days = SeasonDays(o.season);
+  const int days = o.days > 0 ? std::min(o.days, season_days) : season_days;
+  const building::BuildingSpec& b = *o.building;
+  const control::ControllerConfig& config = setups.front().config;
+  const int64_t steps_per_day = 86400 / kStepSeconds;
+  const int64_t warmup_steps = kWarmupDays * steps_per_day;
+  const int64_t start = SeasonStartSecond(o.season) - warmup_steps * kStepSeconds + weather::kSecondsPerYear;
+  const zone::Drivers drivers = zone::BuildDrivers(b, *o.weather, start, warmup_steps + days * steps_per_day, kStepSeconds);
+
   std::vector<ZoneRun> zones;
   zones.reserve(static_cast<size_t>(o.zones));
-  for (int i = 0; i < o.zones; ++i) {
-    const control::ControllerConfig& zc = zone_configs[static_cast<size_t>(i)];
-    const std::string& zone_id = launches[static_cast<size_t>(i)].zone_id;
-    std::unique_ptr<controllers::ZoneController> controller;
-    if (link) {
-      controller = std::make_unique<distributed::RemoteZoneController>(*link, zone_id);
-    } else {
-      const std::string book = o.book_dir.empty() ? ":memory:" : fmt::format("{}/{}.book.sqlite", o.book_dir, zone_id);
-      auto c = controllers::MakeController(o.controller, zc, zone_id, book);
-      if (!c.ok()) return c.status();
-      controller = std::move(c).value();
-    }
+  for (const ZoneSetup& setup : setups) {
+    auto controller = host->Make(setup);
+    if (!controller.ok()) return controller.status();
     zone::Zone zone(b, 21.0);
     if (b.hvac.seasonal) zone.set_mode(o.season == Season::kWinter ? zone::HvacMode::kHeatingOnly : zone::HvacMode::kCoolingOnly);
-    zones.push_back(ZoneRun{zone, std::move(controller), DrawPeople(b, drivers, zc.seed ^ 0x9e3779b9ULL), 0.0, Kpis{}, 0.0, 0, 0});
+    zones.push_back(ZoneRun{zone, std::move(controller).value(), DrawPeople(b, drivers, setup.config.seed ^ 0x9e3779b9ULL), 0.0, Kpis{}, 0.0, 0, 0});
   }
 
   RunResult result;
@@ -205,7 +215,7 @@ Result<RunResult> RunSeason(const RunOptions& o) {
         cmd.hvac = occupied ? zone::HvacCommand::Deadband(20, 26) : zone::HvacCommand::Off();
       } else {
         cmd = z.controller->Collect();
-        if (link && !link->status().ok()) return link->status();
+        if (Status st = host->status(); !st.ok()) return st;
       }
       const zone::ZoneStepResult r = z.zone.Step(d, kStepSeconds, cmd.hvac, z.people[s], coupling);
       z.last_energy = r.electricity_kwh;
@@ -230,20 +240,12 @@ Result<RunResult> RunSeason(const RunOptions& o) {
     }
   }
   result.stepping_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - stepping_start).count();
-  if (link) {
-    link->Drain();
-    // A child given up while the trainer's book caught up: the run did not finish as it should.
-    if (!link->status().ok()) return link->status();
-  }
+  if (Status st = host->Finish(); !st.ok()) return st;
   for (ZoneRun& z : zones) {
     Finish(z, b);
     result.per_zone.push_back(z.kpis);
   }
   result.total = Total(zones, b);
-  if (link) {
-    result.setpoint_misses = link->misses();
-    result.restarts = link->restarts();
-  }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }

@@ -1,17 +1,19 @@
 // One experiment of the paper's protocol: a season (winter 1 Jan - 31 Mar, summer 1 Jun -
 // 31 Aug) of 10-minute steps on one or several zones, each under its own controller, after a
 // week's warm-up under a plain thermostat, with the KPIs of DESIGN.md section 6.
+// In-process: this layer neither includes nor links Fast DDS. A distributed run (an edge agent
+// per zone over DDS) is zone_sim/distributed/distributed_run.h, which drives this same loop.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/control/controller_config.h"
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/controllers/controller_factory.h"
-#include "zone_sim/distributed/cosim_link.h"
 #include "zone_sim/weather/weather_series.h"
 
 namespace plugtherm::experiment {
@@ -33,10 +35,6 @@ struct RunOptions {
   control::ControllerConfig config;  // tradeoff, seed etc. for nfq and oracle; hours follow the building
   std::string book_dir;              // NFQ books as files here; empty: in memory
   bool record_trajectory = false;    // every step of zone 0
-  // Distributed: a trainer and one edge agent per zone as processes over DDS, in lockstep.
-  // Only the learning controller runs this way.
-  bool distributed = false;
-  distributed::CosimOptions cosim;
   std::function<void(int day, int days)> progress;  // called after each simulated day
 };
 
@@ -69,10 +67,34 @@ struct RunResult {
   double wall_seconds = 0;
   double stepping_seconds = 0;  // the season's steps alone (no set-up, warm-up or shutdown)
   int64_t zone_steps = 0;       // zones x season steps
-  int setpoint_misses = 0;  // distributed runs: steps a zone's agent did not answer in time
-  int restarts = 0;         // distributed runs: processes restarted after dying
+  bool distributed = false;  // set by the distributed runner, with the two counts below
+  int setpoint_misses = 0;   // distributed runs: steps a zone's agent did not answer in time
+  int restarts = 0;          // distributed runs: processes restarted after dying
 };
 
-Result<RunResult> RunSeason(const RunOptions& options);
+// One zone of a run: its id and its controller's settings (the run's, with the building's
+// occupied hours and the zone's own seed).
+struct ZoneSetup {
+  std::string zone_id;  // "zone0", "zone1", ...
+  control::ControllerConfig config;
+};
+
+// The zones of a run whose options pass every rule (building and weather given, the zone count,
+// the controller's settings and its period equal to the simulator's step); else the first error.
+Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& options);
+
+// Where the zones' controllers live. RunSeason makes them in this process unless it is given a
+// host; the distributed runner's host puts each zone's controller in an edge agent process.
+class ControllerHost {
+ public:
+  virtual ~ControllerHost() = default;
+  virtual Result<std::unique_ptr<controllers::ZoneController>> Make(const ZoneSetup& zone) = 0;
+  // Checked after every collected command: an error stops the run with it.
+  virtual Status status() const = 0;
+  // After the last step, before the controllers' stats are read: nothing may be left in flight.
+  virtual Status Finish() = 0;
+};
+
+Result<RunResult> RunSeason(const RunOptions& options, ControllerHost* host = nullptr);
 
 }  // namespace plugtherm::experiment
