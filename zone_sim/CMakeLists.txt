@@ -1,5 +1,9 @@
+# The step loop every simulation runs (the seasons and the toy zone).
+add_library(plugtherm_season_loop STATIC experiment/season_loop.cc)
+target_link_libraries(plugtherm_season_loop PUBLIC plugtherm_core)
+
 add_library(plugtherm_toy STATIC toy/toy_zone.cc toy/toy_experiment.cc)
-target_link_libraries(plugtherm_toy PUBLIC plugtherm_core)
+target_link_libraries(plugtherm_toy PUBLIC plugtherm_core plugtherm_season_loop)
 
 add_library(plugtherm_sim STATIC
   weather/epw.cc
@@ -22,7 +26,7 @@ add_library(plugtherm_sim STATIC
 )
 find_package(Threads REQUIRED)
 # The physics, the controllers and the in-process runs: no Fast DDS (nor MQTT) here.
-target_link_libraries(plugtherm_sim PUBLIC plugtherm_core PkgConfig::TOMLPP Threads::Threads)
+target_link_libraries(plugtherm_sim PUBLIC plugtherm_core plugtherm_season_loop PkgConfig::TOMLPP Threads::Threads)
 
 # The layer above: the same runs with an edge agent per zone over DDS (run --distributed).
 add_library(plugtherm_sim_distributed STATIC

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/util/random.h"
+#include "zone_sim/experiment/season_loop.h"
 #include "zone_sim/zone/drivers.h"
 #include "zone_sim/zone/zone.h"
 
@@ -93,6 +94,158 @@ Kpis Total(const std::vector<ZoneRun>& zones, const building::BuildingSpec& b) {
   return t;
 }
 
+// The season's timeline: a week of warm-up under a plain thermostat, then the scored days.
+struct Timeline {
+  int days = 0;
+  int64_t warmup_steps = 0;
+  int64_t steps = 0;  // warm-up included
+};
+
+constexpr int64_t kStepsPerDay = 86400 / kStepSeconds;
+
+Timeline SeasonTimeline(const RunOptions& o) {
+  const int season_days = SeasonDays(o.season);
+  Timeline t;
+  t.days = o.days > 0 ? std::min(o.days, season_days) : season_days;
+  t.warmup_steps = kWarmupDays * kStepsPerDay;
+  t.steps = t.warmup_steps + t.days * kStepsPerDay;
+  return t;
+}
+
+zone::Drivers SeasonDrivers(const RunOptions& o, const Timeline& t) {
+  const int64_t start = SeasonStartSecond(o.season) - t.warmup_steps * kStepSeconds + weather::kSecondsPerYear;
+  return zone::BuildDrivers(*o.building, *o.weather, start, t.steps, kStepSeconds);
+}
+
+// Controllers in this process; NFQ books as files under book_dir, or in memory.
+class InProcessHost final : public ControllerHost {
+ public:
+  explicit InProcessHost(const RunOptions& o) : o_(o) {}
+  Result<std::unique_ptr<controllers::ZoneController>> Make(const ZoneSetup& z) override {
+    const std::string book = o_.book_dir.empty() ? ":memory:" : fmt::format("{}/{}.book.sqlite", o_.book_dir, z.zone_id);
+    return controllers::MakeController(o_.controller, z.config, z.zone_id, book);
+  }
+  Status status() const override { return Status::Ok(); }
+  Status Finish() override { return Status::Ok(); }
+
+ private:
+  const RunOptions& o_;
+};
+
+Result<std::vector<ZoneRun>> MakeZones(const RunOptions& o, const std::vector<ZoneSetup>& setups, const zone::Drivers& drivers,
+                                       ControllerHost& host) {
+  const building::BuildingSpec& b = *o.building;
+  std::vector<ZoneRun> zones;
+  zones.reserve(setups.size());
+  for (const ZoneSetup& setup : setups) {
+    auto controller = host.Make(setup);
+    if (!controller.ok()) return controller.status();
+    zone::Zone zone(b, 21.0);
+    if (b.hvac.seasonal) zone.set_mode(o.season == Season::kWinter ? zone::HvacMode::kHeatingOnly : zone::HvacMode::kCoolingOnly);
+    zones.push_back(ZoneRun{zone, std::move(controller).value(), DrawPeople(b, drivers, setup.config.seed ^ 0x9e3779b9ULL), 0.0,
+                            Kpis{}, 0.0, 0, 0});
+  }
+  return zones;
+}
+
+// A row of zones side by side, as the season loop steps them. Neighbours exchange heat through
+// their shared wall from the air temperatures they had before the step (air_[s % 2] at step s).
+class SeasonZones final : public SteppedZones {
+ public:
+  SeasonZones(const RunOptions& o, const control::ControllerConfig& config, const Timeline& t, const zone::Drivers& d,
+              std::vector<ZoneRun>& zones, ControllerHost& host, RunResult& result)
+      : o_(o), config_(config), timeline_(t), drivers_(d), zones_(zones), host_(host), result_(result),
+        shared_ua_(o.building->shared_wall_area_m2 * o.building->shared_wall_u_w_m2k) {
+    for (auto& air : air_) air.resize(zones.size());
+    for (size_t i = 0; i < zones.size(); ++i) air_[0][i] = zones[i].zone.air_c();
+  }
+
+  void Decide(size_t i, int64_t s) override {
+    if (s < timeline_.warmup_steps) return;
+    ZoneRun& z = zones_[i];
+    const zone::DriverStep& d = drivers_.steps[static_cast<size_t>(s)];
+    controllers::StepContext ctx;
+    ctx.step = s;
+    ctx.now = kYearStart + d.seconds_of_year;
+    ctx.occupied = config_.IsOccupiedHour(ToCivil(ctx.now).hour);
+    const double radiant = config_.radiant_sensor ? z.zone.mean_radiant_c() : std::numeric_limits<double>::quiet_NaN();
+    ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy};
+    ctx.zone = &z.zone;
+    ctx.drivers = &drivers_;
+    ctx.people = &z.people;
+    z.controller->Submit(ctx);
+  }
+
+  Status Advance(size_t i, int64_t s) override {
+    ZoneRun& z = zones_[i];
+    const zone::DriverStep& d = drivers_.steps[static_cast<size_t>(s)];
+    const LocalSeconds now = kYearStart + d.seconds_of_year;
+    const CivilTime civil = ToCivil(now);
+    const bool occupied = config_.IsOccupiedHour(civil.hour);
+    const bool warmup = s < timeline_.warmup_steps;
+    controllers::ControllerCommand cmd;
+    if (warmup) {
+      cmd.hvac = occupied ? zone::HvacCommand::Deadband(20, 26) : zone::HvacCommand::Off();
+    } else {
+      cmd = z.controller->Collect();
+      if (Status st = host_.status(); !st.ok()) return st;
+    }
+    const zone::ZoneStepResult r = z.zone.Step(d, kStepSeconds, cmd.hvac, z.people[static_cast<size_t>(s)], Coupling(i, s));
+    air_[(s + 1) % 2][i] = z.zone.air_c();
+    z.last_energy = r.electricity_kwh;
+    if (warmup) return Status::Ok();
+    z.kpis.energy_kwh += r.electricity_kwh;
+    if (occupied) AccumulateComfort(z, r, *o_.building, config_.comfort, civil.month, o_.season == Season::kSummer);
+    if (i == 0) RecordZone0(s, now, civil, occupied, d, cmd, r);
+    return Status::Ok();
+  }
+
+ private:
+  double Coupling(size_t i, int64_t s) const {
+    const std::vector<double>& before = air_[s % 2];
+    double coupling = 0;
+    if (i > 0) coupling += shared_ua_ * (before[i - 1] - before[i]);
+    if (i + 1 < before.size()) coupling += shared_ua_ * (before[i + 1] - before[i]);
+    return coupling;
+  }
+
+  // Zone 0's trajectory (when recorded) and its mean squared TD error per day.
+  void RecordZone0(int64_t s, LocalSeconds now, const CivilTime& civil, bool occupied, const zone::DriverStep& d,
+                   const controllers::ControllerCommand& cmd, const zone::ZoneStepResult& r) {
+    if (std::isfinite(cmd.td_error)) {
+      day_td2_ += cmd.td_error * cmd.td_error;
+      ++day_td_n_;
+    }
+    if (o_.record_trajectory) {
+      auto pmv = config_.comfort.Pmv(r.air_c, r.relative_humidity_pct, r.mean_radiant_c, civil.month);
+      result_.trajectory.push_back({now, d.outdoor_c, d.ghi_w_m2, r.air_c, r.mean_radiant_c, r.relative_humidity_pct,
+                                    pmv.ok() ? *pmv : NAN, cmd.setpoint_c, r.electricity_kwh, occupied, cmd.source});
+    }
+    const int64_t done = s + 1 - timeline_.warmup_steps;
+    if (done % kStepsPerDay != 0) return;
+    result_.daily_msatd.push_back(day_td_n_ ? day_td2_ / static_cast<double>(day_td_n_) : 0.0);
+    day_td2_ = 0;
+    day_td_n_ = 0;
+    if (o_.progress) o_.progress(static_cast<int>(done / kStepsPerDay), timeline_.days);
+  }
+
+  const RunOptions& o_;
+  const control::ControllerConfig& config_;
+  const Timeline& timeline_;
+  const zone::Drivers& drivers_;
+  std::vector<ZoneRun>& zones_;
+  ControllerHost& host_;
+  RunResult& result_;
+  const double shared_ua_;
+  std::vector<double> air_[2];
+  double day_td2_ = 0;
+  int64_t day_td_n_ = 0;
+};
+
+double SecondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
 }  // namespace
 
 Result<Season> ParseSeason(const std::string& text) {
@@ -128,125 +281,34 @@ Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& o) {
   return zones;
 }
 
-namespace {
-
-// Controllers in this process; NFQ books as files under book_dir, or in memory.
-class InProcessHost final : public ControllerHost {
- public:
-  explicit InProcessHost(const RunOptions& o) : o_(o) {}
-  Result<std::unique_ptr<controllers::ZoneController>> Make(const ZoneSetup& z) override {
-    const std::string book = o_.book_dir.empty() ? ":memory:" : fmt::format("{}/{}.book.sqlite", o_.book_dir, z.zone_id);
-    return controllers::MakeController(o_.controller, z.config, z.zone_id, book);
-  }
-  Status status() const override { return Status::Ok(); }
-  Status Finish() override { return Status::Ok(); }
-
- private:
-  const RunOptions& o_;
-};
-
-}  // namespace
-
 Result<RunResult> RunSeason(const RunOptions& o, ControllerHost* host) {
   const auto wall_start = std::chrono::steady_clock::now();
-  auto planned = PlanZones(o);
-  if (!planned.ok()) return planned.status();
-  const std::vector<ZoneSetup>& setups = *planned;
+  auto setups = PlanZones(o);
+  if (!setups.ok()) return setups.status();
   InProcessHost in_process(o);
   if (host == nullptr) host = &in_process;
-  const int season_days = SeasonDays(o.season);
-  const int days = o.days > 0 ? std::min(o.days, season_days) : season_days;
-  const building::BuildingSpec& b = *o.building;
-  const control::ControllerConfig& config = setups.front().config;
-  const int64_t steps_per_day = 86400 / kStepSeconds;
-  const int64_t warmup_steps = kWarmupDays * steps_per_day;
-  const int64_t start = SeasonStartSecond(o.season) - warmup_steps * kStepSeconds + weather::kSecondsPerYear;
-  const zone::Drivers drivers = zone::BuildDrivers(b, *o.weather, start, warmup_steps + days * steps_per_day, kStepSeconds);
-
-  std::vector<ZoneRun> zones;
-  zones.reserve(static_cast<size_t>(o.zones));
-  for (const ZoneSetup& setup : setups) {
-    auto controller = host->Make(setup);
-    if (!controller.ok()) return controller.status();
-    zone::Zone zone(b, 21.0);
-    if (b.hvac.seasonal) zone.set_mode(o.season == Season::kWinter ? zone::HvacMode::kHeatingOnly : zone::HvacMode::kCoolingOnly);
-    zones.push_back(ZoneRun{zone, std::move(controller).value(), DrawPeople(b, drivers, setup.config.seed ^ 0x9e3779b9ULL), 0.0, Kpis{}, 0.0, 0, 0});
-  }
+  const Timeline timeline = SeasonTimeline(o);
+  const zone::Drivers drivers = SeasonDrivers(o, timeline);
+  auto made = MakeZones(o, *setups, drivers, *host);
+  if (!made.ok()) return made.status();
+  std::vector<ZoneRun> zones = std::move(made).value();
 
   RunResult result;
   result.seed = o.seed;
-  const bool summer = o.season == Season::kSummer;
-  const double shared_ua = b.shared_wall_area_m2 * b.shared_wall_u_w_m2k;
-  double day_td2 = 0;
-  int64_t day_td_n = 0;
-  std::vector<double> previous_air(zones.size());
-  auto stepping_start = std::chrono::steady_clock::now();
-  for (size_t s = 0; s < drivers.steps.size(); ++s) {
-    const zone::DriverStep& d = drivers.steps[s];
-    const bool warmup = static_cast<int64_t>(s) < warmup_steps;
-    const LocalSeconds now = kYearStart + d.seconds_of_year;
-    const CivilTime civil = ToCivil(now);
-    const bool occupied = config.IsOccupiedHour(civil.hour);
-    for (size_t i = 0; i < zones.size(); ++i) previous_air[i] = zones[i].zone.air_c();
-    if (!warmup) {
-      if (static_cast<int64_t>(s) == warmup_steps) stepping_start = std::chrono::steady_clock::now();
-      result.zone_steps += static_cast<int64_t>(zones.size());
-      for (size_t i = 0; i < zones.size(); ++i) {
-        ZoneRun& z = zones[i];
-        controllers::StepContext ctx;
-        ctx.step = static_cast<int64_t>(s);
-        ctx.now = now;
-        ctx.occupied = occupied;
-        const double radiant = config.radiant_sensor ? z.zone.mean_radiant_c() : std::numeric_limits<double>::quiet_NaN();
-        ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy};
-        ctx.zone = &z.zone;
-        ctx.drivers = &drivers;
-        ctx.people = &z.people;
-        z.controller->Submit(ctx);
-      }
-    }
-    for (size_t i = 0; i < zones.size(); ++i) {
-      ZoneRun& z = zones[i];
-      double coupling = 0;
-      if (i > 0) coupling += shared_ua * (previous_air[i - 1] - previous_air[i]);
-      if (i + 1 < zones.size()) coupling += shared_ua * (previous_air[i + 1] - previous_air[i]);
-      controllers::ControllerCommand cmd;
-      if (warmup) {
-        cmd.hvac = occupied ? zone::HvacCommand::Deadband(20, 26) : zone::HvacCommand::Off();
-      } else {
-        cmd = z.controller->Collect();
-        if (Status st = host->status(); !st.ok()) return st;
-      }
-      const zone::ZoneStepResult r = z.zone.Step(d, kStepSeconds, cmd.hvac, z.people[s], coupling);
-      z.last_energy = r.electricity_kwh;
-      if (warmup) continue;
-      z.kpis.energy_kwh += r.electricity_kwh;
-      if (occupied) AccumulateComfort(z, r, b, config.comfort, civil.month, summer);
-      if (i == 0) {
-        if (std::isfinite(cmd.td_error)) { day_td2 += cmd.td_error * cmd.td_error; ++day_td_n; }
-        if (o.record_trajectory) {
-          auto pmv = config.comfort.Pmv(r.air_c, r.relative_humidity_pct, r.mean_radiant_c, civil.month);
-          result.trajectory.push_back({now, d.outdoor_c, d.ghi_w_m2, r.air_c, r.mean_radiant_c, r.relative_humidity_pct,
-                                       pmv.ok() ? *pmv : NAN, cmd.setpoint_c, r.electricity_kwh, occupied, cmd.source});
-        }
-      }
-    }
-    if (!warmup && (static_cast<int64_t>(s) + 1 - warmup_steps) % steps_per_day == 0) {
-      const int day = static_cast<int>((static_cast<int64_t>(s) + 1 - warmup_steps) / steps_per_day);
-      result.daily_msatd.push_back(day_td_n ? day_td2 / static_cast<double>(day_td_n) : 0.0);
-      day_td2 = 0;
-      day_td_n = 0;
-      if (o.progress) o.progress(day, days);
-    }
-  }
-  result.stepping_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - stepping_start).count();
-  if (Status st = host->Finish(); !st.ok()) return st;
+  SeasonZones stepped(o, setups->front().config, timeline, drivers, zones, *host, result);
+  const size_t n = zones.size();
+  if (Status s = RunSteps({n, 0, timeline.warmup_steps}, stepped); !s.ok()) return s;
+  const auto stepping_start = std::chrono::steady_clock::now();
+  if (Status s = RunSteps({n, timeline.warmup_steps, timeline.steps}, stepped); !s.ok()) return s;
+  result.stepping_seconds = SecondsSince(stepping_start);
+  result.zone_steps = static_cast<int64_t>(n) * (timeline.steps - timeline.warmup_steps);
+  if (Status s = host->Finish(); !s.ok()) return s;
   for (ZoneRun& z : zones) {
-    Finish(z, b);
+    Finish(z, *o.building);
     result.per_zone.push_back(z.kpis);
   }
-  result.total = Total(zones, b);
-  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.total = Total(zones, *o.building);
+  result.wall_seconds = SecondsSince(wall_start);
   return result;
 }
 
