@@ -104,6 +104,10 @@ expect_refused(run.tradeoff_high.rbc "tradeoff = 1.5 outside" ${SIM} run --build
                --days 1 --tradeoff 1.5 --json ${OUT}/t.json)
 expect_refused(run.seed_negative "seed.*-1" ${SIM} run --building ${B} --weather ${W} --controller rbc:21 --days 1 --seed -1
                --json ${OUT}/s.json)
+expect_refused(run.threads_zero "run: threads = 0 outside 1..256" ${SIM} run --building ${B} --weather ${W} --controller rbc:21
+               --days 1 --threads 0 --json ${OUT}/th.json)
+expect_refused(run.threads_word "threads: 'two' is not a whole number" ${SIM} run --building ${B} --weather ${W}
+               --controller rbc:21 --days 1 --threads two --json ${OUT}/th.json)
 file(STRINGS ${W} epw_lines)
 list(GET epw_lines 20 row)
 string(REPLACE "," ";" fields "${row}")

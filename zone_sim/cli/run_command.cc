@@ -1,8 +1,10 @@
 #include "zone_sim/cli/run_command.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <fmt/format.h>
 #include <memory>
+#include <thread>
 
 #include "core/util/cli_values.h"
 #include "zone_sim/cli/data_paths.h"
@@ -21,6 +23,7 @@ struct RunArgs {
   double tradeoff = 0.5;
   uint64_t seed = 1;
   int zones = 1;
+  uint64_t threads = std::max(1u, std::thread::hardware_concurrency());
   int days = 0;
   std::string json;
   std::string csv;
@@ -55,6 +58,7 @@ int RunRunCommand(const RunArgs& a) {
   o.season = *season;
   o.days = a.days;
   o.zones = a.zones;
+  o.threads = static_cast<int64_t>(std::min<uint64_t>(a.threads, INT64_MAX));
   o.seed = a.seed;
   o.controller = *controller;
   auto config = inputs->Controller(controller->variant);
@@ -101,6 +105,9 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--tradeoff", args->tradeoff, "0 comfort only .. 1 energy only")->check(cli::kFiniteNumber);
   cmd->add_option("--seed", args->seed, "seed of every random choice")->check(cli::kCount);
   cmd->add_option("--zones", args->zones, "zones side by side, each with its own controller")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", args->threads,
+                  "in-process zones stepped on this many threads (default: the cores); the results do not depend on it")
+      ->check(cli::kCount);
   cmd->add_option("--days", args->days, "only the first N days of the season")->check(CLI::Range(1, 92));
   cmd->add_option("--json", args->json, "KPIs as JSON")->required();
   cmd->add_option("--csv", args->csv, "every step of zone 0 as CSV");

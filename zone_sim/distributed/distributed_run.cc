@@ -37,7 +37,9 @@ Result<experiment::RunResult> RunDistributedSeason(const experiment::RunOptions&
   auto link = CosimLink::Start(cosim, launches);
   if (!link.ok()) return link.status();
   RemoteHost host(**link);
-  auto r = experiment::RunSeason(o, &host);
+  experiment::RunOptions one_thread = o;  // the link serves one thread; the agents are the parallel part
+  one_thread.threads = 1;
+  auto r = experiment::RunSeason(one_thread, &host);
   if (!r.ok()) return r.status();
   r->distributed = true;
   r->setpoint_misses = (*link)->misses();

@@ -30,6 +30,7 @@ nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {
   j["building"] = o.building->name;
   j["weather"] = o.weather->epw().name;
   j["wall_seconds"] = r.wall_seconds;
+  j["threads"] = r.threads;
   j["distributed"] = r.distributed;
   if (r.distributed) {
     j["setpoint_misses"] = r.setpoint_misses;

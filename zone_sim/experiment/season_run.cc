@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/util/random.h"
+#include "core/util/range_check.h"
 #include "zone_sim/experiment/season_loop.h"
 #include "zone_sim/zone/drivers.h"
 #include "zone_sim/zone/zone.h"
@@ -259,7 +260,9 @@ int SeasonDays(Season s) { return s == Season::kWinter ? 90 : 92; }
 
 Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& o) {
   if (o.building == nullptr || o.weather == nullptr) return Status::InvalidArgument("run: building and weather are required");
-  if (o.zones < 1 || o.zones > 1024) return Status::InvalidArgument(fmt::format("run: --zones {} outside 1..1024", o.zones));
+  if (Status s = CheckWholeRanges({{"zones", static_cast<double>(o.zones), 1, 1024}, {"threads", static_cast<double>(o.threads), 1, 256}}, "run");
+      !s.ok())
+    return s;
   const building::BuildingSpec& b = *o.building;
   control::ControllerConfig config = o.config;
   if (b.occupied_schedule) {
@@ -297,9 +300,12 @@ Result<RunResult> RunSeason(const RunOptions& o, ControllerHost* host) {
   result.seed = o.seed;
   SeasonZones stepped(o, setups->front().config, timeline, drivers, zones, *host, result);
   const size_t n = zones.size();
-  if (Status s = RunSteps({n, 0, timeline.warmup_steps}, stepped); !s.ok()) return s;
+  result.threads = static_cast<int>(std::min<int64_t>(o.threads, static_cast<int64_t>(n)));
+  // Zones that share walls exchange heat every step: they step in lockstep.
+  const bool lockstep = o.building->shared_wall_area_m2 * o.building->shared_wall_u_w_m2k > 0;
+  if (Status s = RunSteps({n, 0, timeline.warmup_steps, result.threads, lockstep}, stepped); !s.ok()) return s;
   const auto stepping_start = std::chrono::steady_clock::now();
-  if (Status s = RunSteps({n, timeline.warmup_steps, timeline.steps}, stepped); !s.ok()) return s;
+  if (Status s = RunSteps({n, timeline.warmup_steps, timeline.steps, result.threads, lockstep}, stepped); !s.ok()) return s;
   result.stepping_seconds = SecondsSince(stepping_start);
   result.zone_steps = static_cast<int64_t>(n) * (timeline.steps - timeline.warmup_steps);
   if (Status s = host->Finish(); !s.ok()) return s;

@@ -30,6 +30,9 @@ struct RunOptions {
   Season season = Season::kWinter;
   int days = 0;   // 0: the whole season
   int zones = 1;
+  // In-process zones are stepped on this many threads (1..256, at most one per zone is used);
+  // the results are identical for any count. A distributed run steps on one.
+  int64_t threads = 1;
   uint64_t seed = 1;
   controllers::ControllerSpec controller;
   control::ControllerConfig config;  // tradeoff, seed etc. for nfq and oracle; hours follow the building
@@ -67,6 +70,7 @@ struct RunResult {
   double wall_seconds = 0;
   double stepping_seconds = 0;  // the season's steps alone (no set-up, warm-up or shutdown)
   int64_t zone_steps = 0;       // zones x season steps
+  int threads = 1;              // threads that stepped the zones
   bool distributed = false;  // set by the distributed runner, with the two counts below
   int setpoint_misses = 0;   // distributed runs: steps a zone's agent did not answer in time
   int restarts = 0;          // distributed runs: processes restarted after dying
@@ -79,8 +83,9 @@ struct ZoneSetup {
   control::ControllerConfig config;
 };
 
-// The zones of a run whose options pass every rule (building and weather given, the zone count,
-// the controller's settings and its period equal to the simulator's step); else the first error.
+// The zones of a run whose options pass every rule (building and weather given, the zone and
+// thread counts, the controller's settings and its period equal to the simulator's step); else
+// the first error.
 Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& options);
 
 // Where the zones' controllers live. RunSeason makes them in this process unless it is given a

@@ -1,6 +1,7 @@
 #include "zone_sim/experiment/season_run.h"
 
 #include <cmath>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "zone_sim/weather/epw.h"
@@ -26,13 +27,14 @@ const Scenario& Athens() {
 }
 
 RunResult Simulate(const std::string& controller, Season season, int days, int zones = 1, double tradeoff = 0.5,
-              uint64_t seed = 1, const building::BuildingSpec* building = nullptr) {
+              uint64_t seed = 1, const building::BuildingSpec* building = nullptr, int threads = 1) {
   RunOptions o;
   o.building = building != nullptr ? building : &Athens().building;
   o.weather = &Athens().weather;
   o.season = season;
   o.days = days;
   o.zones = zones;
+  o.threads = threads;
   o.seed = seed;
   o.controller = *controllers::ParseControllerSpec(controller);
   o.config.tradeoff = tradeoff;
@@ -97,6 +99,58 @@ TEST(SeasonRun, SharedWallsCoupleNeighbours) {
   // ...and without it the first zone of the row is the lone zone, to the last bit.
   const RunResult lone = Simulate("rbc:21", Season::kWinter, 7, 1);
   EXPECT_EQ(uncoupled.per_zone[0].energy_kwh, lone.per_zone[0].energy_kwh);
+}
+
+void ExpectSameKpis(const Kpis& a, const Kpis& b, const std::string& where) {
+  EXPECT_EQ(a.energy_kwh, b.energy_kwh) << where;
+  EXPECT_EQ(a.energy_kwh_m2, b.energy_kwh_m2) << where;
+  EXPECT_EQ(a.mean_abs_pmv, b.mean_abs_pmv) << where;
+  EXPECT_EQ(a.frac_abs_pmv_gt_0_5, b.frac_abs_pmv_gt_0_5) << where;
+  EXPECT_EQ(a.frac_abs_pmv_gt_0_75, b.frac_abs_pmv_gt_0_75) << where;
+  EXPECT_EQ(a.discomfort_kh, b.discomfort_kh) << where;
+  EXPECT_EQ(a.occupied_steps, b.occupied_steps) << where;
+  EXPECT_EQ(a.retrains, b.retrains) << where;
+  EXPECT_EQ(a.terminal_events, b.terminal_events) << where;
+  EXPECT_EQ(a.msatd, b.msatd) << where;
+}
+
+// Zones on several threads: every KPI of every zone, the totals and zone 0's daily TD are the
+// one-thread run's, bit for bit, with the zones coupled (lockstep) and apart (independent).
+TEST(SeasonRun, ZonesGiveTheSameResultsOnAnyNumberOfThreads) {
+  building::BuildingSpec apart = Athens().building;
+  apart.shared_wall_area_m2 = 0;
+  for (const building::BuildingSpec* b : {&Athens().building, static_cast<const building::BuildingSpec*>(&apart)}) {
+    const std::string row = b->shared_wall_area_m2 > 0 ? "coupled" : "apart";
+    const RunResult one = Simulate("nfq", Season::kWinter, 3, 5, 0.5, 2, b, 1);
+    ASSERT_GT(one.total.retrains, 0);
+    EXPECT_EQ(one.threads, 1);
+    for (int threads : {2, 3, 5}) {
+      const RunResult many = Simulate("nfq", Season::kWinter, 3, 5, 0.5, 2, b, threads);
+      const std::string where = row + fmt::format(", {} threads", threads);
+      EXPECT_EQ(many.threads, threads) << where;
+      ExpectSameKpis(one.total, many.total, where + ", total");
+      ASSERT_EQ(many.per_zone.size(), one.per_zone.size());
+      for (size_t i = 0; i < one.per_zone.size(); ++i)
+        ExpectSameKpis(one.per_zone[i], many.per_zone[i], where + fmt::format(", zone {}", i));
+      EXPECT_EQ(one.daily_msatd, many.daily_msatd) << where;
+      EXPECT_EQ(one.trajectory.size(), many.trajectory.size()) << where;
+    }
+  }
+}
+
+TEST(SeasonRun, RefusesThreadCountsOutsideTheRange) {
+  RunOptions o;
+  o.building = &Athens().building;
+  o.weather = &Athens().weather;
+  o.days = 1;
+  o.controller = *controllers::ParseControllerSpec("rbc:21");
+  for (int64_t threads : {0, 257, -1}) {
+    o.threads = threads;
+    auto r = RunSeason(o);
+    ASSERT_FALSE(r.ok()) << threads;
+    EXPECT_NE(r.status().message().find(fmt::format("run: threads = {} outside 1..256", threads)), std::string::npos)
+        << r.status().message();
+  }
 }
 
 TEST(SeasonRun, OracleBeatsTheMeanOfFixedSetpointsInBothObjectives) {
