@@ -39,7 +39,6 @@ class Iso13790Zone {
   Iso13790Zone(Iso13790Params params, double initial_c) : p_(params), mass_c_(initial_c) {}
 
   Iso13790Result Step(const Iso13790Inputs& in, double dt_s);
-  double mass_c() const { return mass_c_; }
   const Iso13790Params& params() const { return p_; }
 
  private:
