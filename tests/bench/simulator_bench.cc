@@ -3,7 +3,13 @@
 //   BM_SeasonNfq        a 90-day winter on athens_office with the product's learning controller (tr 0.5)
 //   BM_SeasonNfqPaper   the same with the paper's controller
 //   BM_SeasonOracle     the same season under the MPC oracle
+//   BM_SeasonZones/N    the nfq season on N zones side by side (shared walls: lockstep) on every
+//                       core; real time, zone-steps per second and peak RSS per zone
 #include <benchmark/benchmark.h>
+
+#include <fstream>
+#include <string>
+#include <thread>
 
 #include "zone_sim/experiment/season_run.h"
 #include "zone_sim/weather/epw.h"
@@ -65,6 +71,46 @@ void BM_SeasonNfq(benchmark::State& state) { RunSeason(state, "nfq"); }
 void BM_SeasonNfqPaper(benchmark::State& state) { RunSeason(state, "nfq-paper"); }
 void BM_SeasonOracle(benchmark::State& state) { RunSeason(state, "oracle"); }
 BENCHMARK(BM_SeasonNfq)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The process's peak resident set (VmHWM), in MB; ResetPeakRss starts it again from the current
+// resident set, so each run's peak is its own.
+double PeakRssMb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+void ResetPeakRss() { std::ofstream("/proc/self/clear_refs") << "5"; }
+
+void BM_SeasonZones(benchmark::State& state) {
+  const Athens& a = Scenario();
+  const int zones = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  double peak_mb = 0;
+  for (auto _ : state) {
+    ResetPeakRss();
+    experiment::RunOptions o;
+    o.building = &a.building;
+    o.weather = &a.weather;
+    o.season = experiment::Season::kWinter;
+    o.zones = zones;
+    o.threads = threads;
+    o.controller = *controllers::ParseControllerSpec("nfq");
+    o.config = control::PresetConfig(o.controller.variant);
+    o.config.tradeoff = 0.5;
+    auto r = experiment::RunSeason(o);
+    if (!r.ok()) {
+      state.SkipWithError(r.status().ToString().c_str());
+      return;
+    }
+    peak_mb = PeakRssMb();
+    state.counters["zone_steps_per_s"] = static_cast<double>(r->zone_steps) / r->stepping_seconds;
+  }
+  state.counters["threads"] = threads;
+  state.counters["peak_rss_mb"] = peak_mb;
+  state.counters["rss_mb_per_zone"] = peak_mb / zones;
+}
+BENCHMARK(BM_SeasonZones)->Arg(1)->Arg(100)->Iterations(1)->UseRealTime()->Unit(benchmark::kSecond);
 BENCHMARK(BM_SeasonNfqPaper)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_SeasonOracle)->Unit(benchmark::kSecond)->Iterations(1);
 
