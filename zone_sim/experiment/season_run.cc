@@ -161,6 +161,9 @@ class SeasonZones final : public SteppedZones {
     for (size_t i = 0; i < zones.size(); ++i) air_[0][i] = zones[i].zone.air_c();
   }
 
+  // Zones that share walls exchange heat every step: they must step in lockstep.
+  bool coupled() const { return shared_ua_ > 0 && zones_.size() > 1; }
+
   void Decide(size_t i, int64_t s) override {
     if (s < timeline_.warmup_steps) return;
     ZoneRun& z = zones_[i];
@@ -260,9 +263,9 @@ int SeasonDays(Season s) { return s == Season::kWinter ? 90 : 92; }
 
 Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& o) {
   if (o.building == nullptr || o.weather == nullptr) return Status::InvalidArgument("run: building and weather are required");
-  if (Status s = CheckWholeRanges({{"zones", static_cast<double>(o.zones), 1, 1024}, {"threads", static_cast<double>(o.threads), 1, 256}}, "run");
-      !s.ok())
-    return s;
+  const Status counts = CheckWholeRanges(
+      {{"zones", static_cast<double>(o.zones), 1, 1024}, {"threads", static_cast<double>(o.threads), 1, 256}}, "run");
+  if (!counts.ok()) return counts;
   const building::BuildingSpec& b = *o.building;
   control::ControllerConfig config = o.config;
   if (b.occupied_schedule) {
@@ -301,8 +304,7 @@ Result<RunResult> RunSeason(const RunOptions& o, ControllerHost* host) {
   SeasonZones stepped(o, setups->front().config, timeline, drivers, zones, *host, result);
   const size_t n = zones.size();
   result.threads = static_cast<int>(std::min<int64_t>(o.threads, static_cast<int64_t>(n)));
-  // Zones that share walls exchange heat every step: they step in lockstep.
-  const bool lockstep = o.building->shared_wall_area_m2 * o.building->shared_wall_u_w_m2k > 0;
+  const bool lockstep = stepped.coupled();
   if (Status s = RunSteps({n, 0, timeline.warmup_steps, result.threads, lockstep}, stepped); !s.ok()) return s;
   const auto stepping_start = std::chrono::steady_clock::now();
   if (Status s = RunSteps({n, timeline.warmup_steps, timeline.steps, result.threads, lockstep}, stepped); !s.ok()) return s;

@@ -90,6 +90,8 @@ Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& options);
 
 // Where the zones' controllers live. RunSeason makes them in this process unless it is given a
 // host; the distributed runner's host puts each zone's controller in an edge agent process.
+// Controllers are called from options.threads threads at once, each zone's from one thread at a
+// time; status() from all of them.
 class ControllerHost {
  public:
   virtual ~ControllerHost() = default;
