@@ -1,14 +1,17 @@
 #include "zone_sim/cli/run_command.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <fmt/format.h>
 #include <memory>
+#include <thread>
 
 #include "core/dds/security.h"
 #include "core/util/cli_values.h"
 #include "core/dds/domain_flag.h"
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/cli/scenario_inputs.h"
+#include "zone_sim/distributed/distributed_run.h"
 #include "zone_sim/experiment/report.h"
 #include "core/util/console.h"
 
@@ -22,6 +25,7 @@ struct RunArgs {
   double tradeoff = 0.5;
   uint64_t seed = 1;
   int zones = 1;
+  uint64_t threads = std::max(1u, std::thread::hardware_concurrency());
   int days = 0;
   std::string json;
   std::string csv;
@@ -57,6 +61,7 @@ int RunRunCommand(const RunArgs& a) {
   o.season = *season;
   o.days = a.days;
   o.zones = a.zones;
+  o.threads = static_cast<int64_t>(std::min<uint64_t>(a.threads, INT64_MAX));
   o.seed = a.seed;
   o.controller = *controller;
   auto config = inputs->Controller(controller->variant);
@@ -65,23 +70,24 @@ int RunRunCommand(const RunArgs& a) {
   o.config.tradeoff = a.tradeoff;
   o.config.seed = a.seed;
   o.record_trajectory = !a.csv.empty();
-  o.distributed = a.distributed || !a.mqtt.empty();
-  o.cosim.mqtt_url = a.mqtt;
-  o.cosim.state_dir = a.state_dir;
-  o.cosim.domain_id = a.domain;
-  o.cosim.bin_dir = ExecutableDir();
-  o.cosim.controller_config_file = a.scenario.controller_config;
-  o.cosim.run_manifest = RunManifest(a);
-  o.cosim.resume = a.resume;
-  o.cosim.child_prefix = a.child_prefix;
-  o.cosim.security_dir = a.security;
+  distributed::CosimOptions cosim;
+  cosim.mqtt_url = a.mqtt;
+  cosim.state_dir = a.state_dir;
+  cosim.domain_id = a.domain;
+  cosim.bin_dir = ExecutableDir();
+  cosim.controller_config_file = a.scenario.controller_config;
+  cosim.run_manifest = RunManifest(a);
+  cosim.resume = a.resume;
+  cosim.child_prefix = a.child_prefix;
+  cosim.security_dir = a.security;
   if (!a.security.empty() && !a.distributed)
     return Fail(Status::InvalidArgument("run: --security secures the DDS of a --distributed run"));
   if (Status s = dds::CheckSecurityDir(a.security, dds::kSimIdentity, "run: --security"); !s.ok()) return Fail(s);
   if (!a.child_prefix.empty() && !a.distributed)
     return Fail(Status::InvalidArgument("run: --child-prefix starts the processes of a --distributed run"));
   if (a.resume && !a.distributed) return Fail(Status::InvalidArgument("run: --resume continues a --distributed run"));
-  auto r = experiment::RunSeason(o);
+  const bool distributed = a.distributed || !a.mqtt.empty();
+  auto r = distributed ? distributed::RunDistributedSeason(o, cosim) : experiment::RunSeason(o);
   if (!r.ok()) return Fail(r.status());
   const nlohmann::json j = experiment::RunToJson(o, *r);
   if (Status s = experiment::WriteJson(a.json, j); !s.ok()) return Fail(s);
@@ -106,6 +112,9 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--tradeoff", args->tradeoff, "0 comfort only .. 1 energy only")->check(cli::kFiniteNumber);
   cmd->add_option("--seed", args->seed, "seed of every random choice")->check(cli::kCount);
   cmd->add_option("--zones", args->zones, "zones side by side, each with its own controller")->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", args->threads,
+                  "in-process zones stepped on this many threads (default: the cores); the results do not depend on it")
+      ->check(cli::kCount);
   cmd->add_option("--days", args->days, "only the first N days of the season")->check(CLI::Range(1, 92));
   cmd->add_option("--json", args->json, "KPIs as JSON")->required();
   cmd->add_option("--csv", args->csv, "every step of zone 0 as CSV");
