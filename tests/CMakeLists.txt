@@ -128,6 +128,10 @@ add_dependencies(plugtherm-home-tests plugtherm-edge plugtherm-sim plugtherm-tra
 gtest_discover_tests(plugtherm-home-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.trainer_kill integration.agent_kill
   PROPERTIES RUN_SERIAL TRUE)
+# The same over shared memory only: a restarted agent answers before the simulator gives a step up.
+add_test(NAME integration.shm_agent_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/shm_kill.sh
+  $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_shm_kill 208)
+set_tests_properties(integration.shm_agent_kill PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME integration.dashboard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/dashboard.sh
   $<TARGET_FILE:plugtherm-sim> $<TARGET_FILE:plugtherm-dash> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_dashboard 175)
 set_tests_properties(integration.dashboard PROPERTIES RUN_SERIAL TRUE)
