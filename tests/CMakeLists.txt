@@ -164,6 +164,23 @@ set_tests_properties(lan.lan.trainer-wipe PROPERTIES ENVIRONMENT "LAN_DAYS=9")
 set_tests_properties(lan.lan.flap PROPERTIES ENVIRONMENT "LAN_DAYS=10;FLAP_PERIOD=15;FLAP_DOWN=12")
 set_tests_properties(lan.lan.flap-trainer PROPERTIES ENVIRONMENT "LAN_DAYS=30;FLAP_PERIOD=15;FLAP_DOWN=12")
 set_tests_properties(lan.lan.loss PROPERTIES ENVIRONMENT "LAN_DAYS=1")
+# The gateway cut off for a simulated day and at least 25 s, beyond the lease of both profiles
+# (lan.xml 10 s, discovery_client.xml Fast DDS's default 20 s): both sides drop the other's
+# participant and must discover it again.
+foreach(lan_case "lan 208" "discovery_client 211")
+  string(REPLACE " " ";" lan_args "${lan_case}")
+  list(GET lan_args 0 lan_profile)
+  list(GET lan_args 1 lan_domain)
+  add_test(NAME lan.${lan_profile}.partition-beyond-lease COMMAND ${LAN_SH} $<TARGET_FILE:plugtherm-sim> ${SIM_DATA}
+    ${CMAKE_CURRENT_BINARY_DIR}/it_${lan_profile}_partition_lease ${lan_domain} ${lan_profile} partition)
+  set_tests_properties(lan.${lan_profile}.partition-beyond-lease PROPERTIES RUN_SERIAL TRUE TIMEOUT 240
+    SKIP_RETURN_CODE 77 ENVIRONMENT "LAN_DAYS=16;LAN_CUT_MIN_S=25")
+endforeach()
+# 200 ms more on every host's way out (tc netem; skipped where the kernel lacks sch_netem). Each
+# lockstep step waits for a round trip, so one day is about a minute.
+add_test(NAME lan.lan.delay COMMAND ${LAN_SH} $<TARGET_FILE:plugtherm-sim> ${SIM_DATA}
+  ${CMAKE_CURRENT_BINARY_DIR}/it_lan_delay 208 lan delay)
+set_tests_properties(lan.lan.delay PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "LAN_DAYS=1")
 
 # The Raspberry Pi Zero build (scripts/build-pi.sh, into build-armel/): its unit tests and
 # --help under qemu-arm-static -cpu arm1176. Skipped, with the reason, when there is no such build.

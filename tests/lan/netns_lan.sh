@@ -8,7 +8,8 @@
 #              either, so the lockstep waits) | flap-trainer (the same rhythm, only zone1's path to
 #              the gateway cut, by nftables: zone1 goes on controlling) | trainer-restart (kill -9, book
 #              intact) | trainer-wipe (kill -9 and its book deleted) | loss (30 % of the packets
-#              every host receives dropped by nftables)
+#              every host receives dropped by nftables) | delay (every host sends through tc netem
+#              with LAN_DELAY_MS more delay; skipped where the kernel has no sch_netem)
 # Hosts: <p>lan holds the bridge; <p>trainer (the gateway) the trainer (and the discovery server), <p>house the
 # simulator (it stands for the house and the Pis' sensors), <p>zone0/1 one edge agent each. Every
 # address is inside these namespaces. The simulator starts its children in their hosts with
@@ -18,11 +19,14 @@
 # agent's transitions (0 lost, 0 duplicated, equal rows); after the fault heals the agents get
 # remote retrains again (remote_answered rises). Prints the resynchronisation times.
 # Exit 77 (skipped) when not root or network namespaces are not available.
-# Tunables: LAN_DAYS (6), FLAP_DOWN (12: beyond lan.xml's 10 s lease), FLAP_PERIOD (30), LAN_LOSS_PCT (30).
+# Tunables: LAN_DAYS (6), FLAP_DOWN (12: beyond lan.xml's 10 s lease), FLAP_PERIOD (30), LAN_LOSS_PCT (30),
+# LAN_CUT_MIN_S (0: the partition lasts a simulated day and at least this many seconds of wall time,
+# e.g. beyond the participants' lease, so that each side forgets the other), LAN_DELAY_MS (200).
 set -euo pipefail
 SIM=$1 DATA=$2 OUT=$3 DOMAIN=$4 PROFILE=$5 FAULT=$6
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 DAYS=${LAN_DAYS:-6} FLAP_DOWN=${FLAP_DOWN:-12} FLAP_PERIOD=${FLAP_PERIOD:-30} LOSS=${LAN_LOSS_PCT:-30}
+CUT_MIN_S=${LAN_CUT_MIN_S:-0} DELAY_MS=${LAN_DELAY_MS:-200}
 STEPS_PER_DAY=144  # 10-minute steps
 # Faults begin at noon of day 3, Monday 4 January 2021 (the season begins on a Friday and the
 # office is empty at the weekend), so that the cut holds occupied hours and a nightly retrain.
@@ -32,6 +36,13 @@ FAULT_AT=$((3 * STEPS_PER_DAY + STEPS_PER_DAY / 2))
 command -v ip > /dev/null || { echo "skipped: no ip (iproute2)"; exit 77; }
 P=pt$DOMAIN-
 ip netns add "${P}probe" 2> /dev/null || { echo "skipped: ip netns add fails here"; exit 77; }
+if [ "$FAULT" = delay ] && ! ip netns exec "${P}probe" tc qdisc add dev lo root netem delay 1ms 2> /dev/null; then
+  ip netns del "${P}probe"
+  # Debian 12's kernel has it as a module (sch_netem.ko in linux-image-6.1.0-*-amd64); a kernel
+  # built without CONFIG_NET_SCH_NETEM (or without modules) cannot delay packets this way.
+  echo "skipped: tc netem is not available in this kernel ($(uname -r)); try modprobe sch_netem"
+  exit 77
+fi
 ip netns del "${P}probe"
 if [ "$FAULT" = loss ] || [ "$FAULT" = flap-trainer ]; then
   command -v nft > /dev/null || { echo "skipped: the loss fault needs nft (Debian package nftables)"; exit 77; }
@@ -77,6 +88,9 @@ done
 if [ "$PROFILE" = discovery_client ]; then
   ip netns exec "${P}trainer" fastdds discovery -i 0 -l "${ADDR[trainer]}" -p 11811 > "$OUT/discovery-server.log" 2>&1 &
   server_pid=$!
+fi
+if [ "$FAULT" = delay ]; then  # on each host's way out: every path between two hosts gets it once
+  for h in "${HOSTS[@]}"; do ip netns exec "$P$h" tc qdisc add dev eth0 root netem delay "${DELAY_MS}ms"; done
 fi
 if [ "$FAULT" = loss ]; then
   for h in "${HOSTS[@]}"; do
@@ -189,6 +203,9 @@ case $FAULT in
     sleep 0.3  # what was already in the trainer's socket buffers
     before=$(book_n "$state/trainer/book.sqlite" zone0)
     wait_step $((FAULT_AT + STEPS_PER_DAY)) || true
+    while kill -0 "$sim_pid" 2> /dev/null && awk -v e="$(elapsed "$t")" -v m="$CUT_MIN_S" 'BEGIN { exit !(e < m) }'; do
+      sleep 0.1
+    done
     cut_growth=$(($(book_n "$state/trainer/book.sqlite" zone0) - before))
     ip -n "${P}trainer" link set eth0 up
     ip -n "${P}trainer" route add 224.0.0.0/4 dev eth0 2> /dev/null || true
@@ -235,7 +252,7 @@ case $FAULT in
     echo "trainer killed ($FAULT) at step $(step_now)"
     measure_resync "$(now)" "$FAULT"
     ;;
-  loss) ;;
+  loss | delay) ;;
   *) echo "netns_lan: unknown FAULT $FAULT"; exit 2 ;;
 esac
 
@@ -288,7 +305,10 @@ fi
 while read -r label book remote; do
   [ "$book" != none ] && [ "$remote" != none ] || { echo "$label: did not resynchronise before the run ended"; status=1; }
 done < "$OUT/resync.txt"
-case $FAULT in none | loss) ;; *) [ -s "$OUT/resync.txt" ] || { echo "no resynchronisation was measured"; status=1; } ;; esac
+if [ "$FAULT" = delay ]; then
+  echo "netem on the hosts' eth0: $(ip netns exec "${P}zone0" tc qdisc show dev eth0 | head -1)"
+fi
+case $FAULT in none | loss | delay) ;; *) [ -s "$OUT/resync.txt" ] || { echo "no resynchronisation was measured"; status=1; } ;; esac
 echo "netns LAN ($PROFILE, fault $FAULT): wall ${wall} s, misses $misses, restarts $restarts, status $status"
 [ $status -eq 0 ] || tail -n 5 "$state"/*.log
 exit $status
