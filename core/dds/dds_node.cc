@@ -32,9 +32,12 @@ fdds::DomainParticipantQos LoopbackQos(const std::string& name) {
   qos.name(name);
   qos.transport().use_builtin_transports = false;
   const char* only = std::getenv("PLUGTHERM_DDS_TRANSPORT");
-  // UDP by default: after a kill -9, a restarted Fast DDS 2.9 process received nothing over the
-  // shared-memory transport for the 50 s we watched (tests/integration/process_kill.sh), while
-  // over UDP it resumed at once. PLUGTHERM_DDS_TRANSPORT=shm+udp adds shared memory.
+  // UDP by default. A process restarted after kill -9 takes over its dead predecessor's
+  // participant id and so its shared-memory port; Fast DDS 2.9's surviving writers keep filling
+  // the old port segment until their watchdog (healthy_check_timeout_ms) finds its listener dead.
+  // Over shared memory alone the restarted agent's first answer came after a median 4.5 s
+  // (47 kills; once 102 s, a missed step) against 0.5 s over UDP (tests/integration/repeated_kill.sh
+  // with shm_only.xml). PLUGTHERM_DDS_TRANSPORT=shm+udp adds shared memory.
   const std::string transport = only ? only : "udp";
   if (transport != "udp") qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
   auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
