@@ -13,6 +13,7 @@ add_library(plugtherm_core STATIC
   learning/exploration.cc
   learning/q_model.cc
   learning/q_model_codec.cc
+  learning/bellman_target.cc
   learning/nfq_trainer.cc
   control/decision_cycle.cc
   control/reading_rules.cc

@@ -252,7 +252,7 @@ Status EdgeAgent::Resume() {
                                           config_.state_dir, version));
   auto model = learning::DecodeQModel((*stored)->bytes, config_.controller.network);
   if (!model.ok()) return Status::Corruption(fmt::format("state dir {}: stored model: {}", config_.state_dir, model.status().message()));
-  cycle_->SetModel(std::move(model).value(), version);
+  cycle_->SetModel(std::move(model).value(), version, (*stored)->trained_up_to_seq);
   Log(config_, fmt::format("resumed: model version {}, {} transitions in the book, last step {}", version,
                            cycle_->transitions().size(), last_step_));
   return Status::Ok();
@@ -391,7 +391,7 @@ bool EdgeAgent::Refused(const Status& s) {
 
 void EdgeAgent::InstallModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq) {
   const std::vector<uint8_t> bytes = learning::EncodeQModel(model);
-  cycle_->SetModel(std::move(model), version);
+  cycle_->SetModel(std::move(model), version, trained_up_to_seq);
   if (Status s = registry_->Save({config_.zone_id, version, trained_up_to_seq, bytes}); !s.ok())
     Log(config_, "registry: " + s.message());
 }

@@ -9,6 +9,7 @@ add_executable(plugtherm-unit-tests
   ../core/learning/exploration_test.cc
   ../core/learning/q_model_test.cc
   ../core/learning/q_model_codec_test.cc
+  ../core/learning/bellman_target_test.cc
   ../core/learning/nfq_trainer_test.cc
   ../core/control/rules_test.cc
   ../core/control/decision_cycle_test.cc

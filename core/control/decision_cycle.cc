@@ -135,12 +135,10 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   d.transition_recorded = true;
   if (t.manual) return t.terminal;  // no action of ours to evaluate
 
-  const double gamma = config_.nfq.gamma;
   const Action next_best = Greedy(q_next, AllowedActions(config_, t.setpoint_c));
-  const double target = t.terminal && config_.terminals_end_episodes
-                            ? config_.nfq.terminal_q
-                            : (1 - gamma) * StepCost(config_, cost_, t.energy_kwh, t.next_pmv) +
-                                  gamma * q_next[static_cast<size_t>(next_best)];
+  const float cost = static_cast<float>(StepCost(config_, cost_, t.energy_kwh, t.next_pmv));
+  const float target = learning::BellmanTarget(config_.nfq, target_frame_, cost, t.terminal && config_.terminals_end_episodes,
+                                               q_next[static_cast<size_t>(next_best)]);
   d.td_error = target - model_.Evaluate(p.features)[static_cast<size_t>(p.action)];
   epsilon_.Update(d.td_error);
   stats_.td_squared_sum += d.td_error * d.td_error;
@@ -149,9 +147,11 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   return t.terminal;
 }
 
-void DecisionCycle::SetModel(learning::QModel model, uint64_t version) {
+void DecisionCycle::SetModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq) {
   model_ = std::move(model);
+  target_frame_ = TargetFrameOf(config_, model_, transitions_, trained_up_to_seq, config_.tradeoff);
   model_version_ = version;
+  model_trained_up_to_seq_ = trained_up_to_seq;
   model_trained_ = true;
 }
 
@@ -168,7 +168,7 @@ bool DecisionCycle::Retrain() {
   Retrainer& retrainer = options_.retrainer ? *options_.retrainer : embedded_;
   auto retrained = retrainer.Retrain(request, transitions_);
   if (!retrained.ok()) return false;
-  SetModel(std::move(retrained).value(), model_version_ + 1);
+  SetModel(std::move(retrained).value(), model_version_ + 1, request.up_to_seq);
   last_retrain_time_ = clock_->Now();
   ++stats_.retrains;
   return true;

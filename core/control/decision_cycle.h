@@ -107,9 +107,13 @@ class DecisionCycle {
   Status SetTradeoff(double tradeoff);
 
   const learning::QModel& model() const { return model_; }
-  // Replaces the model (a validated ModelUpdate, or the registry's model after a restart).
-  void SetModel(learning::QModel model, uint64_t version);
+  const learning::TargetFrame& target_frame() const { return target_frame_; }
+  // Replaces the model (a validated ModelUpdate, or the registry's model after a restart), trained
+  // on this zone's transitions 1..trained_up_to_seq (0: untrained). TD errors are measured from
+  // then on against the targets it was trained toward, centred and clamped as that batch was.
+  void SetModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq);
   uint64_t model_version() const { return model_version_; }
+  int64_t model_trained_up_to_seq() const { return model_trained_up_to_seq_; }
   LocalSeconds last_retrain_time() const { return last_retrain_time_; }
   const CycleStats& stats() const { return stats_; }
   double epsilon() const { return epsilon_.epsilon(); }
@@ -174,8 +178,10 @@ class DecisionCycle {
   Options options_;
   EmbeddedRetrainer embedded_;
   learning::QModel model_;
+  learning::TargetFrame target_frame_;  // of the batch model_ was trained on
   bool model_trained_ = false;
   uint64_t model_version_ = 0;
+  int64_t model_trained_up_to_seq_ = 0;
   uint64_t retrain_requests_ = 0;
   LocalSeconds last_retrain_time_ = 0;
   CostModel cost_;

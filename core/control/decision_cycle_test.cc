@@ -187,6 +187,27 @@ TEST(DecisionCycle, TransitionsTheBookRefusedAreWrittenWithTheNextOne) {
 // A second cycle created on the same book and given the first one's saved state (and model)
 // decides exactly as the first one goes on to: exploration, random draws, the pending
 // transition, the guard's hold and the retrain day all resume.
+// The TD error is measured against the target the model was trained toward (centred by the
+// batch's bootstrap bias and clamped to its range), not against the raw bootstrap: with Q = 1000
+// everywhere the raw target would be about gamma * 1000.
+TEST(DecisionCycle, TdErrorsFollowTheTrainedTarget) {
+  ControllerConfig cfg;
+  cfg.min_transitions_to_train = 100000;  // the model below stays
+  Fixture f(cfg);
+  for (int i = 0; i < 20; ++i) f.Step(Comfortable());
+  learning::QModel model(cfg.network);
+  model.mlp().parameters().setZero();
+  model.mlp().parameters().tail(cfg.network.outputs).setConstant(1000);
+  f.cycle->SetModel(model, 1, static_cast<int64_t>(f.cycle->transitions().size()));
+  const learning::TargetFrame& frame = f.cycle->target_frame();
+  EXPECT_GT(frame.centre, 990);
+  const Decision d = f.Step(Comfortable());
+  ASSERT_TRUE(d.transition_recorded);
+  EXPECT_GE(d.td_error + 1000, frame.lowest);
+  EXPECT_LE(d.td_error + 1000, frame.highest);
+  EXPECT_LT(d.td_error, -990);
+}
+
 TEST(DecisionCycle, SavedStateResumesBitForBit) {
   ControllerConfig cfg;
   cfg.min_transitions_to_train = 4;
@@ -207,7 +228,7 @@ TEST(DecisionCycle, SavedStateResumesBitForBit) {
   auto record = StateRecord::Parse(a.cycle->SaveState().text());
   ASSERT_TRUE(record.ok());
   ASSERT_TRUE(b.cycle->RestoreState(*record).ok());
-  b.cycle->SetModel(a.cycle->model(), a.cycle->model_version());
+  b.cycle->SetModel(a.cycle->model(), a.cycle->model_version(), a.cycle->model_trained_up_to_seq());
   for (int j = i; j < i + 300; ++j) {
     const Decision da = a.Step(reading(j));
     const Decision db = b.Step(reading(j));

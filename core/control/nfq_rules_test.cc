@@ -41,7 +41,7 @@ TEST(NfqRules, ThePaperVariantIsTheStructsDefaults) {
 // may do anything; nfq's guard steps down at once, every step, until within the limit.
 TEST(NfqRules, TheGuardStepsTowardComfortAtEveryTradeoff) {
   Cycle c(Nfq(1.0));
-  c.cycle->SetModel(learning::QModel(Nfq(1.0).network), 1);
+  c.cycle->SetModel(learning::QModel(Nfq(1.0).network), 1, 0);
   const Observation hot = At(27, 28);
   Decision d = c.Step(hot);
   EXPECT_GT(d.pmv, 0.75);

@@ -1,5 +1,6 @@
 #include "core/control/retrainer.h"
 
+#include <algorithm>
 #include <cstddef>
 
 #include <fmt/format.h>
@@ -7,22 +8,40 @@
 #include "core/control/training_set.h"
 
 namespace plugtherm::control {
+namespace {
+
+// Transitions 1..up_to_seq as NFQ samples, costed with a scaler replayed over them. The caller
+// checked up_to_seq <= size(), so it fits the iterator's difference type on 32-bit too.
+std::vector<learning::TrainingSample> SamplesUpTo(const ControllerConfig& config, const std::vector<Transition>& transitions,
+                                                  int64_t up_to_seq, double tradeoff) {
+  const std::vector<Transition> batch(transitions.begin(), transitions.begin() + static_cast<std::ptrdiff_t>(up_to_seq));
+  return BuildTrainingSet(batch, ReplayCostModel(batch, tradeoff), config);
+}
+
+}  // namespace
 
 Result<learning::QModel> RetrainNfq(const ControllerConfig& config, const RetrainRequest& request,
                                     const std::vector<Transition>& transitions) {
   if (request.up_to_seq < 1 || static_cast<size_t>(request.up_to_seq) > transitions.size())
     return Status::InvalidArgument(fmt::format("retrain zone {}: up_to_seq {} but {} transitions", request.zone_id,
                                                request.up_to_seq, transitions.size()));
-  // up_to_seq <= size() was checked, so it fits the iterator's difference type on 32-bit too.
-  const std::vector<Transition> batch(transitions.begin(),
-                                      transitions.begin() + static_cast<std::ptrdiff_t>(request.up_to_seq));
-  if (batch.back().seq != request.up_to_seq)
+  if (transitions[static_cast<size_t>(request.up_to_seq) - 1].seq != request.up_to_seq)
     return Status::InvalidArgument(fmt::format("retrain zone {}: transitions are not 1..{}", request.zone_id, request.up_to_seq));
-  const CostModel cost = ReplayCostModel(batch, request.tradeoff);
+  const std::vector<learning::TrainingSample> samples =
+      SamplesUpTo(config, transitions, request.up_to_seq, request.tradeoff);
   learning::QModel model = request.base_model;
   Random rng(request.init_seed);
-  learning::NfqTrainer(config.nfq).Retrain(model, BuildTrainingSet(batch, cost, config), rng, /*model_is_trained=*/true);
+  learning::NfqTrainer(config.nfq).Retrain(model, samples, rng, /*model_is_trained=*/true);
   return model;
+}
+
+
+learning::TargetFrame TargetFrameOf(const ControllerConfig& config, const learning::QModel& model,
+                                    const std::vector<Transition>& transitions, int64_t trained_up_to_seq,
+                                    double tradeoff) {
+  const int64_t up_to = std::min(trained_up_to_seq, static_cast<int64_t>(transitions.size()));
+  if (up_to < 1) return {};
+  return learning::NfqTrainer(config.nfq).FrameOf(model, SamplesUpTo(config, transitions, up_to, tradeoff));
 }
 
 }  // namespace plugtherm::control

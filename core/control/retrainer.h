@@ -10,6 +10,7 @@
 
 #include "core/control/controller_config.h"
 #include "core/control/transition.h"
+#include "core/learning/bellman_target.h"
 #include "core/learning/nfq_trainer.h"
 #include "core/learning/q_model.h"
 #include "core/util/status.h"
@@ -38,6 +39,14 @@ class Retrainer {
 // over the transitions, features rebuilt, then NFQ (config.nfq) from the base model.
 Result<learning::QModel> RetrainNfq(const ControllerConfig& config, const RetrainRequest& request,
                                     const std::vector<Transition>& transitions);
+
+// The frame (centre and clamp range, learning/bellman_target.h) of the targets `model` was
+// trained toward on transitions 1..trained_up_to_seq, as RetrainNfq builds that batch: the frame
+// the decision cycle's TD errors are measured in. The empty frame (nothing centred or clamped)
+// when there is no such batch (an untrained model).
+learning::TargetFrame TargetFrameOf(const ControllerConfig& config, const learning::QModel& model,
+                                    const std::vector<Transition>& transitions, int64_t trained_up_to_seq,
+                                    double tradeoff);
 
 class EmbeddedRetrainer final : public Retrainer {
  public:

@@ -1,5 +1,7 @@
 #include "core/learning/nfq_trainer.h"
 
+#include "core/learning/bellman_target.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -63,6 +65,14 @@ float BootstrapBias(const Batch& batch, const Eigen::VectorXf& next_min) {
 
 }  // namespace
 
+TargetFrame NfqTrainer::FrameOf(const QModel& model, const std::vector<TrainingSample>& samples) const {
+  if (samples.empty()) return {};
+  const Batch batch = ToBatch(samples, model.feature_count());
+  TargetFrame frame = TargetRange(config_, batch.costs.minCoeff(), batch.costs.maxCoeff());
+  if (config_.center_targets) frame.centre = BootstrapBias(batch, NextMin(model, batch));
+  return frame;
+}
+
 RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample>& samples, Random& rng,
                                  bool model_is_trained) const {
   RetrainStats stats;
@@ -75,7 +85,6 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   const Eigen::MatrixXf x = model.FitInputs(batch.states, batch.actions);
   const Eigen::MatrixXf mask = model.FitMask(batch.actions);
   const Eigen::Index n = x.cols();
-  const float gamma = static_cast<float>(config_.gamma);
   const float inv_n = 1.0f / static_cast<float>(n);
 
   Mlp& mlp = model.mlp();
@@ -88,26 +97,14 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   // A normalised return is a weighted mean of costs, so no target can lie below the cheapest
   // cost seen or above the terminal value; clamping keeps the bootstrap from running away on
   // extrapolated Q values (without it Q diverged to -2000 in the toy-zone runs).
-  // Centred targets are the true ones shifted by a constant no larger than that range.
-  float lowest = std::min(batch.costs.minCoeff(), static_cast<float>(config_.terminal_q));
-  float highest = std::max(batch.costs.maxCoeff(), static_cast<float>(config_.terminal_q));
-  if (config_.center_targets) {
-    const float range = highest - lowest;
-    lowest -= range;
-    highest += range;
-  }
+  const TargetFrame range = TargetRange(config_, batch.costs.minCoeff(), batch.costs.maxCoeff());
   for (int it = 0; it < config_.iterations; ++it) {
-    Eigen::VectorXf next_min = NextMin(model, batch);
-    if (config_.center_targets) next_min.array() -= BootstrapBias(batch, next_min);
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const float terminal_target = config_.terminal_is_cost_held
-                                        ? std::max(batch.costs[j], static_cast<float>(config_.terminal_q))
-                                        : static_cast<float>(config_.terminal_q);
-      const float t = batch.terminal[static_cast<size_t>(j)]
-                          ? terminal_target
-                          : (1.0f - gamma) * batch.costs[j] + gamma * next_min[j];
-      targets.col(j).setConstant(std::clamp(t, lowest, highest));
-    }
+    const Eigen::VectorXf next_min = NextMin(model, batch);
+    TargetFrame frame = range;
+    if (config_.center_targets) frame.centre = BootstrapBias(batch, next_min);
+    for (Eigen::Index j = 0; j < n; ++j)
+      targets.col(j).setConstant(
+          BellmanTarget(config_, frame, batch.costs[j], batch.terminal[static_cast<size_t>(j)], next_min[j]));
     rprop.Reset();
     double mse = 0;
     for (int e = 0; e < config_.epochs; ++e) {

@@ -1,11 +1,8 @@
 // Neural Fitted Q iteration (Riedmiller 2005) over a growing batch of transitions.
 //
-// Each iteration freezes the current network, computes targets
-//   target = (1 - gamma) * c + gamma * (min_a Q(s', a) - bias)   (non-terminal)
-//   target = max(c, terminal_q)                                  (terminal, no bootstrap)
-// (bias and the terminal rule: see NfqConfig)
-// clamped to [lowest cost, max(highest cost, terminal_q)] (the range a normalised return can
-// take), and fits Q(s, a) to them by batch Rprop on the mean squared error of the taken action's
+// Each iteration freezes the current network, computes the Bellman targets of the batch
+// (learning/bellman_target.h: centred by the batch's bootstrap bias, clamped to the range a
+// normalised return can take), and fits Q(s, a) to them by batch Rprop on the mean squared error of the taken action's
 // output. Costs c are standardised costs supplied by the caller (control/training_set.h builds
 // them from the raw energy and PMV, so a new trade-off or scaler needs no new data).
 #pragma once
@@ -17,6 +14,8 @@
 #include "core/util/random.h"
 
 namespace plugtherm::learning {
+
+struct TargetFrame;  // learning/bellman_target.h
 
 struct NfqConfig {
   double gamma = 0.98;
@@ -70,6 +69,9 @@ class NfqTrainer {
   // Seeds fresh weights from `rng` unless warm starting from a model that was trained before.
   RetrainStats Retrain(QModel& model, const std::vector<TrainingSample>& samples, Random& rng,
                        bool model_is_trained) const;
+  // The centre and clamp range of `samples` under `model` (a model trained on them): the frame of
+  // the targets a next iteration would fit, which the decision cycle's TD errors are measured in.
+  TargetFrame FrameOf(const QModel& model, const std::vector<TrainingSample>& samples) const;
 
  private:
   NfqConfig config_;

@@ -97,7 +97,7 @@ int Decide(const std::string& path) {
   ManualClock clock(kStart);
   auto cycle = control::DecisionCycle::Create(config, "crossarch", nullptr, &clock);
   if (!cycle.ok()) return Fail(cycle.status());
-  (*cycle)->SetModel(*model, 1);
+  (*cycle)->SetModel(*model, 1, 0);  // no book: nothing to centre TD errors by
   Random rng(kSeed + 1);
   for (int step = 0; step < 120; ++step) {
     control::Observation o;
