@@ -8,6 +8,11 @@
 
 namespace plugtherm::control {
 
+// The |PMV| a step is charged when PMV cannot be computed (inputs outside its model): the end of
+// ISO 7730's seven-point scale, the worst comfort there is.
+inline constexpr double kAbsPmvWhenUndefined = 3.0;
+inline double AbsPmvOrWorst(const Result<double>& pmv) { return pmv.ok() ? std::fabs(*pmv) : kAbsPmvWhenUndefined; }
+
 struct ComfortAssumptions {
   double metabolic_rate_met = 1.2;   // seated office work (ISO 7730 Table B.1)
   double air_speed_m_s = 0.1;        // still indoor air

@@ -9,6 +9,11 @@
 namespace plugtherm::control {
 namespace {
 
+// A retrain's seed for fresh weights: seed * stride + up_to_seq. The stride, a prime above any
+// book's length, keeps every (seed, up_to_seq) pair on its own seed. Part of the retrain
+// contract: the trainer service reproduces a request from the seed it carries.
+constexpr uint64_t kRetrainSeedStride = 1000003;
+
 learning::StateVector ToState(const Observation& o) {
   return {static_cast<float>(o.outdoor_c), static_cast<float>(o.solar_w_m2), static_cast<float>(o.indoor_rh_pct),
           static_cast<float>(o.indoor_c)};
@@ -162,7 +167,7 @@ bool DecisionCycle::Retrain() {
   request.request_id = ++retrain_requests_;
   request.up_to_seq = transitions_.back().seq;
   request.tradeoff = config_.tradeoff;
-  request.init_seed = config_.seed * 1000003ULL + static_cast<uint64_t>(request.up_to_seq);
+  request.init_seed = config_.seed * kRetrainSeedStride + static_cast<uint64_t>(request.up_to_seq);
   request.base_version = model_version_;
   request.base_model = model_;
   Retrainer& retrainer = options_.retrainer ? *options_.retrainer : embedded_;

@@ -37,7 +37,7 @@ Result<std::unique_ptr<ZoneController>> MakeController(const ControllerSpec& spe
                                                        const std::string& zone_id, const std::string& book_path) {
   switch (spec.kind) {
     case ControllerSpec::Kind::kFixed: return std::unique_ptr<ZoneController>(new FixedSetpointController(spec.setpoint_c));
-    case ControllerSpec::Kind::kSchedule: return std::unique_ptr<ZoneController>(new ScheduleController(21.0, 25.0));
+    case ControllerSpec::Kind::kSchedule: return std::unique_ptr<ZoneController>(new ScheduleController(kScheduleHeatBelowC, kScheduleCoolAboveC));
     case ControllerSpec::Kind::kOracle: return std::unique_ptr<ZoneController>(new OracleController(config));
     case ControllerSpec::Kind::kNfq: {
       auto c = NfqZoneController::Create(config, zone_id, book_path);

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/util/clock.h"
+#include "zone_sim/controllers/rule_based.h"
 
 namespace plugtherm::controllers {
 namespace {
@@ -24,7 +25,7 @@ bool OracleController::Occupied(int64_t seconds_of_year) const {
 
 double OracleController::AbsPmv(const zone::ZoneStepResult& r, int64_t seconds_of_year) const {
   auto pmv = config_.comfort.Pmv(r.air_c, r.relative_humidity_pct, r.mean_radiant_c, MonthOf(seconds_of_year));
-  return pmv.ok() ? std::fabs(*pmv) : 3.0;
+  return control::AbsPmvOrWorst(pmv);
 }
 
 void OracleController::SeedScaler(const StepContext& ctx) {
@@ -32,7 +33,7 @@ void OracleController::SeedScaler(const StepContext& ctx) {
   const auto& steps = ctx.drivers->steps;
   for (size_t i = static_cast<size_t>(ctx.step); i < steps.size(); ++i) {
     const bool occ = Occupied(steps[i].seconds_of_year);
-    const auto cmd = occ ? zone::HvacCommand::Deadband(21, 25) : zone::HvacCommand::Off();
+    const auto cmd = occ ? zone::HvacCommand::Deadband(kScheduleHeatBelowC, kScheduleCoolAboveC) : zone::HvacCommand::Off();
     const auto r = z.Step(steps[i], ctx.drivers->dt_s, cmd, (*ctx.people)[i]);
     if (occ) cost_.Observe(r.electricity_kwh, AbsPmv(r, steps[i].seconds_of_year + ctx.drivers->dt_s));
   }
@@ -76,7 +77,7 @@ ControllerCommand OracleController::Decide(const StepContext& ctx) {
   if (ctx.step > 0) {
     auto pmv = config_.comfort.Pmv(ctx.observation.indoor_c, ctx.observation.indoor_rh_pct, ctx.zone->mean_radiant_c(),
                                    MonthOf(ctx.drivers->steps[static_cast<size_t>(ctx.step)].seconds_of_year));
-    cost_.Observe(ctx.observation.energy_kwh, pmv.ok() ? std::fabs(*pmv) : 3.0);
+    cost_.Observe(ctx.observation.energy_kwh, control::AbsPmvOrWorst(pmv));
   }
   if (!ctx.occupied) return {zone::HvacCommand::Off(), NAN, control::SetpointSource::kUnoccupied, NAN, 0};
   Path best{std::numeric_limits<double>::infinity(), setpoint_c_};

@@ -8,6 +8,11 @@
 
 namespace plugtherm::controllers {
 
+// The scheduled thermostat's band (heat below, cool above, C), which also runs the oracle's
+// look-ahead that seeds its cost scalers.
+inline constexpr double kScheduleHeatBelowC = 21;
+inline constexpr double kScheduleCoolAboveC = 25;
+
 class FixedSetpointController final : public ZoneController {
  public:
   explicit FixedSetpointController(double setpoint_c) : setpoint_c_(setpoint_c) {}

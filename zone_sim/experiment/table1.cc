@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -16,7 +17,12 @@ namespace plugtherm::experiment {
 namespace {
 
 constexpr double kTradeoffs[] = {0.0, 0.5, 1.0};
+constexpr size_t kTradeoffCount = std::size(kTradeoffs);
+constexpr size_t kMidTradeoff = 1;  // kTradeoffs[1] = 0.5, what the baselines run at
 constexpr Season kSeasons[] = {Season::kWinter, Season::kSummer};
+
+// Trajectory points per day: RunSeason steps at the controllers' period (it refuses another).
+size_t StepsPerDay(const Table1Options& o) { return static_cast<size_t>(86400 / o.paper.period_s); }
 
 // Paper Table 1, (winter, summer) per trade-off 0, 0.5, 1.
 struct PaperRow { double retrains[2], msatd[2], energy_pct[2], comfort_pct[2]; };
@@ -29,7 +35,8 @@ constexpr PaperRow kPaper[] = {
 struct Job {
   Season season;
   controllers::ControllerSpec controller;
-  double tradeoff = 0.5;
+  size_t tradeoff_index = kMidTradeoff;  // into kTradeoffs
+  double tradeoff() const { return kTradeoffs[tradeoff_index]; }
   std::string label;
   RunResult result;
   Status status;
@@ -39,15 +46,16 @@ std::vector<Job> PlanJobs() {
   std::vector<Job> jobs;
   for (const char* learning : {"nfq-paper", "nfq"})  // the slow learning runs first, so two threads finish together
     for (Season s : kSeasons)
-      for (double tr : kTradeoffs)
-        jobs.push_back({s, *controllers::ParseControllerSpec(learning), tr, fmt::format("{} tr={}", learning, tr), {}, {}});
+      for (size_t t = 0; t < kTradeoffCount; ++t)
+        jobs.push_back({s, *controllers::ParseControllerSpec(learning), t, fmt::format("{} tr={}", learning, kTradeoffs[t]), {}, {}});
   for (Season s : kSeasons) {
-    for (double tr : kTradeoffs) jobs.push_back({s, *controllers::ParseControllerSpec("oracle"), tr, fmt::format("oracle tr={}", tr), {}, {}});
+    for (size_t t = 0; t < kTradeoffCount; ++t)
+      jobs.push_back({s, *controllers::ParseControllerSpec("oracle"), t, fmt::format("oracle tr={}", kTradeoffs[t]), {}, {}});
     for (int c = 20; c <= 27; ++c) {
       const std::string name = fmt::format("rbc:{}", c);
-      jobs.push_back({s, *controllers::ParseControllerSpec(name), 0.5, name, {}, {}});
+      jobs.push_back({s, *controllers::ParseControllerSpec(name), kMidTradeoff, name, {}, {}});
     }
-    jobs.push_back({s, *controllers::ParseControllerSpec("schedule"), 0.5, "schedule", {}, {}});
+    jobs.push_back({s, *controllers::ParseControllerSpec("schedule"), kMidTradeoff, "schedule", {}, {}});
   }
   return jobs;
 }
@@ -66,7 +74,7 @@ void RunJobs(const Table1Options& o, std::vector<Job>& jobs) {
       ro.seed = o.seed;
       ro.controller = j.controller;
       ro.config = j.controller.variant == control::ControllerVariant::kNfqPaper ? o.paper : o.nfq;
-      ro.config.tradeoff = j.tradeoff;
+      ro.config.tradeoff = j.tradeoff();
       ro.config.seed = o.seed;
       ro.record_trajectory = true;
       auto r = RunSeason(ro);
@@ -96,19 +104,19 @@ struct SeasonView {
 
 SeasonView ViewOf(const std::vector<Job>& jobs, Season s) {
   SeasonView v;
-  v.nfq.resize(3);
-  v.product.resize(3);
-  v.oracle.resize(3);
+  v.nfq.resize(kTradeoffCount);
+  v.product.resize(kTradeoffCount);
+  v.oracle.resize(kTradeoffCount);
   for (const Job& j : jobs) {
     if (j.season != s) continue;
-    const int tri = j.tradeoff == 0.0 ? 0 : j.tradeoff == 0.5 ? 1 : 2;
+    const size_t tri = j.tradeoff_index;
     switch (j.controller.kind) {
       case controllers::ControllerSpec::Kind::kFixed: v.rbc.push_back(&j); break;
       case controllers::ControllerSpec::Kind::kSchedule: v.schedule = &j; break;
       case controllers::ControllerSpec::Kind::kNfq:
-        (j.controller.variant == control::ControllerVariant::kNfqPaper ? v.nfq : v.product)[static_cast<size_t>(tri)] = &j;
+        (j.controller.variant == control::ControllerVariant::kNfqPaper ? v.nfq : v.product)[tri] = &j;
         break;
-      case controllers::ControllerSpec::Kind::kOracle: v.oracle[static_cast<size_t>(tri)] = &j; break;
+      case controllers::ControllerSpec::Kind::kOracle: v.oracle[tri] = &j; break;
     }
   }
   for (const Job* j : v.rbc) {
@@ -156,7 +164,7 @@ nlohmann::json BuildJson(const Table1Options& o, const std::vector<Job>& jobs) {
     sj["schedule"] = ToJson(v.schedule->result.total);
     sj["schedule"]["energy_savings_pct"] = v.EnergySavings(v.schedule);
     sj["schedule"]["comfort_savings_pct"] = v.ComfortSavings(v.schedule);
-    for (size_t t = 0; t < 3; ++t) {
+    for (size_t t = 0; t < kTradeoffCount; ++t) {
       const std::string key = fmt::format("{}", kTradeoffs[t]);
       const int si = s == Season::kWinter ? 0 : 1;
       nlohmann::json n = LearningJson(v, v.nfq[t], t);
@@ -191,7 +199,7 @@ std::string BuildMarkdown(const Table1Options& o, const std::vector<Job>& jobs, 
     const bool paper = std::string(name) == "nfq-paper";
     const auto& wr = paper ? w.nfq : w.product;
     const auto& sr = paper ? s.nfq : s.product;
-    for (size_t t = 0; t < 3; ++t)
+    for (size_t t = 0; t < kTradeoffCount; ++t)
       md += fmt::format("| {} | {} | {} / {} | {:.0f} / {:.0f} | {:.4f} / {:.4f} | {:.4f} / {:.4f} |\n", name, kTradeoffs[t],
                         wr[t]->result.total.retrains, sr[t]->result.total.retrains, kPaper[t].retrains[0],
                         kPaper[t].retrains[1], wr[t]->result.total.msatd, sr[t]->result.total.msatd, kPaper[t].msatd[0],
@@ -202,7 +210,7 @@ std::string BuildMarkdown(const Table1Options& o, const std::vector<Job>& jobs, 
     const bool paper = std::string(name) == "nfq-paper";
     const auto& wr = paper ? w.nfq : w.product;
     const auto& sr = paper ? s.nfq : s.product;
-    for (size_t t = 0; t < 3; ++t) {
+    for (size_t t = 0; t < kTradeoffCount; ++t) {
       auto dom = Dominating(w, wr[t]);
       auto dom_s = Dominating(s, sr[t]);
       dom.insert(dom.end(), dom_s.begin(), dom_s.end());
@@ -216,7 +224,7 @@ std::string BuildMarkdown(const Table1Options& o, const std::vector<Job>& jobs, 
         "The trade-off gain is tr x energy savings + (1 - tr) x comfort savings, the objective each "
         "controller was given; the share is the learning controller's gain over the oracle's.\n\n"
         "| tradeoff | oracle energy savings (w / s) | oracle comfort savings (w / s) | oracle trade-off gain (w / s) | nfq-paper share (w / s) | nfq share (w / s) |\n|---|---|---|---|---|---|\n";
-  for (size_t t = 0; t < 3; ++t) {
+  for (size_t t = 0; t < kTradeoffCount; ++t) {
     const double tr = kTradeoffs[t];
     md += fmt::format("| {} | {} / {} | {} / {} | {} / {} | {} / {} | {} / {} |\n", tr, Pct(w.EnergySavings(w.oracle[t])),
                       Pct(s.EnergySavings(s.oracle[t])), Pct(w.ComfortSavings(w.oracle[t])), Pct(s.ComfortSavings(s.oracle[t])),
@@ -242,8 +250,8 @@ std::string BuildMarkdown(const Table1Options& o, const std::vector<Job>& jobs, 
 
 // The occupied day, in the last third of summer, whose mean outdoor temperature is closest to
 // the season's: a typical day once the controller has learned.
-size_t TypicalDayStart(const RunResult& r) {
-  const size_t per_day = 144, days = r.trajectory.size() / per_day;
+size_t TypicalDayStart(const RunResult& r, size_t per_day) {
+  const size_t days = r.trajectory.size() / per_day;
   double season_mean = 0;
   for (const auto& p : r.trajectory) season_mean += p.outdoor_c / static_cast<double>(r.trajectory.size());
   size_t best = 0;
@@ -256,18 +264,18 @@ size_t TypicalDayStart(const RunResult& r) {
   return best * per_day;
 }
 
-Status WriteFigureData(const std::string& dir, const std::vector<Job>& jobs) {
+Status WriteFigureData(const std::string& dir, const std::vector<Job>& jobs, size_t per_day) {
   const SeasonView s = ViewOf(jobs, Season::kSummer), w = ViewOf(jobs, Season::kWinter);
   // Fig. 3: one summer day, air temperature and PMV, NFQ at each tr against RBC 22, 24, 26.
   std::vector<const Job*> day_jobs = {s.nfq[0], s.nfq[1], s.nfq[2]};
   for (const Job* r : s.rbc)
     if (r->label == "rbc:22" || r->label == "rbc:24" || r->label == "rbc:26") day_jobs.push_back(r);
-  const size_t start = TypicalDayStart(s.nfq[0]->result);
+  const size_t start = TypicalDayStart(s.nfq[0]->result, per_day);
   std::string day = "hour";
   for (const Job* j : day_jobs) day += fmt::format(" \"{}\" \"{}\"", j->label, j->label);
   day += "\n";
-  for (size_t i = 0; i < 144; ++i) {
-    day += fmt::format("{:.3f}", static_cast<double>(i) / 6.0);
+  for (size_t i = 0; i < per_day; ++i) {
+    day += fmt::format("{:.3f}", static_cast<double>(i) * 24.0 / static_cast<double>(per_day));
     for (const Job* j : day_jobs) {
       const auto& p = j->result.trajectory[start + i];
       day += fmt::format(" {:.3f} {:.4f}", p.air_c, p.pmv);
@@ -281,7 +289,7 @@ Status WriteFigureData(const std::string& dir, const std::vector<Job>& jobs) {
   for (size_t d = 0; d < n; ++d) {
     td += fmt::format("{}", d + 1);
     for (const SeasonView* v : {&w, &s})
-      for (size_t t = 0; t < 3; ++t) {
+      for (size_t t = 0; t < kTradeoffCount; ++t) {
         const auto& series = v->nfq[t]->result.daily_msatd;
         td += d < series.size() ? fmt::format(" {:.6f}", series[d]) : " NaN";
       }
@@ -357,7 +365,7 @@ Result<Table1Summary> RunTable1(const Table1Options& o) {
   Table1Summary summary;
   summary.json_path = o.out_dir + "/table1.json";
   summary.markdown_path = o.out_dir + "/table1.md";
-  if (Status s = WriteFigureData(o.out_dir, jobs); !s.ok()) return s;
+  if (Status s = WriteFigureData(o.out_dir, jobs, StepsPerDay(o)); !s.ok()) return s;
   summary.plots = RenderPlots(o.out_dir);
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (Status s = WriteJson(summary.json_path, BuildJson(o, jobs)); !s.ok()) return s;
