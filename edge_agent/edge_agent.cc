@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -21,18 +20,6 @@
 
 namespace plugtherm::edge {
 namespace {
-
-int64_t WallSeconds() {
-  return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-// Local civil time of the wall clock, the clock the controller's schedule uses on hardware.
-LocalSeconds LocalNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&t, &local);
-  return static_cast<LocalSeconds>(t) + local.tm_gmtoff;
-}
 
 void Log(const AgentConfig& c, const std::string& line) { PrintErr("plugtherm-edge[{}]: {}\n", c.zone_id, line); }
 
@@ -153,12 +140,15 @@ class EdgeAgent::RemoteRetrainer final : public control::Retrainer {
   control::EmbeddedRetrainer fallback_;
 };
 
-EdgeAgent::EdgeAgent(AgentConfig config) : config_(std::move(config)) {}
+EdgeAgent::EdgeAgent(AgentConfig config, AgentEnv env) : config_(std::move(config)), env_(std::move(env)) {
+  if (env_.wall_clock == nullptr) env_.wall_clock = &SystemWallClock();
+  if (!env_.parent_pid) env_.parent_pid = [] { return static_cast<int64_t>(getppid()); };
+}
 EdgeAgent::~EdgeAgent() = default;
 
-Result<std::unique_ptr<EdgeAgent>> EdgeAgent::Create(const AgentConfig& config) {
+Result<std::unique_ptr<EdgeAgent>> EdgeAgent::Create(const AgentConfig& config, AgentEnv env) {
   if (Status s = ValidateAgentConfig(config); !s.ok()) return s;
-  std::unique_ptr<EdgeAgent> agent(new EdgeAgent(config));
+  std::unique_ptr<EdgeAgent> agent(new EdgeAgent(config, std::move(env)));
   if (Status s = agent->Start(); !s.ok()) return s;
   return agent;
 }
@@ -213,7 +203,7 @@ Status EdgeAgent::Start() {
   auto home = HomeLink::Create(config_, [this](const std::string& line) { Log(config_, line); });
   if (!home.ok()) return home.status();
   home_ = std::move(home).value();
-  last_state_wall_s_ = WallSeconds();
+  last_state_wall_s_ = env_.wall_clock->UtcSeconds();
   return Status::Ok();
 }
 
@@ -312,7 +302,7 @@ msg::ZoneState EdgeAgent::WithHomeReadings(msg::ZoneState state) {
   hold_reason_.clear();
   if (!home_) return state;
   control::Observation o = dds::ToObservation(state);
-  if (Status s = home_->FillReadings(o, WallSeconds()); !s.ok()) hold_reason_ = s.message();
+  if (Status s = home_->FillReadings(o, env_.wall_clock->UtcSeconds()); !s.ok()) hold_reason_ = s.message();
   dds::SetReadings(o, state);
   return state;
 }
@@ -321,7 +311,7 @@ msg::ZoneState EdgeAgent::TimerState() {
   msg::ZoneState s;
   s.zone_id(config_.zone_id);
   s.step(++timer_steps_);
-  s.time_s(LocalNow());
+  s.time_s(env_.wall_clock->LocalNow());
   const double unread = std::nan("");  // a reading no source fills holds the step
   control::Observation o{unread, unread, unread, unread, unread, 0};  // no meter: the cost sees comfort only
   dds::SetReadings(o, s);
@@ -463,7 +453,8 @@ void EdgeAgent::HandleState(const msg::ZoneState& state) {
     return;
   }
   if (config_.lockstep) last_step_ = state.step();
-  clock_.Set(config_.lockstep ? state.time_s() : LocalNow());
+  last_state_wall_s_ = env_.wall_clock->UtcSeconds();  // staleness counts from the reading, before its answer
+  clock_.Set(config_.lockstep ? state.time_s() : env_.wall_clock->LocalNow());
   const control::Decision d = home_ ? home_->Decide(*cycle_, dds::ToObservation(state), clock_.Now())
                                     : cycle_->Step(dds::ToObservation(state));
   // The cycle installed its retrain's result itself; saving it is ours. No transition follows a
@@ -476,7 +467,6 @@ void EdgeAgent::HandleState(const msg::ZoneState& state) {
   if (config_.lockstep) faults_.At("answer", state.step());
   Answer(state, d);
   last_state_ = state;
-  last_state_wall_s_ = WallSeconds();
 }
 
 void EdgeAgent::Answer(const msg::ZoneState& state, const control::Decision& d) {
@@ -491,7 +481,7 @@ void EdgeAgent::Answer(const msg::ZoneState& state, const control::Decision& d) 
 }
 
 void EdgeAgent::HoldForStaleReadings() {
-  const int64_t now = WallSeconds();
+  const int64_t now = env_.wall_clock->UtcSeconds();
   const int64_t limit = static_cast<int64_t>(config_.stale_periods) * config_.controller.period_s;
   if (now - last_state_wall_s_ < limit || now - last_hold_wall_s_ < config_.controller.period_s) return;
   last_hold_wall_s_ = now;
@@ -513,12 +503,12 @@ void EdgeAgent::HoldForStaleReadings() {
 }
 
 Status EdgeAgent::Run(const std::atomic<bool>& stop) {
-  const pid_t parent = getppid();
+  const int64_t parent = env_.parent_pid();
   // A restart after the last step was committed but before its status went out.
   if (config_.lockstep && last_step_ >= 0) RepeatAnswer(last_step_);
   while (!stop.load()) {
     if (!fatal_.ok()) return fatal_;
-    if (config_.exit_with_parent && getppid() != parent) {
+    if (config_.exit_with_parent && env_.parent_pid() != parent) {
       Log(config_, "parent process gone: stopping");
       return Status::Ok();
     }
@@ -526,7 +516,7 @@ Status EdgeAgent::Run(const std::atomic<bool>& stop) {
     else states_->Wait(std::chrono::milliseconds(50));
     DrainModelUpdates();
     DrainWatermarks();
-    if (home_) home_->Poll(WallSeconds(), config_.lockstep ? clock_.Now() : LocalNow(), *cycle_);
+    if (home_) home_->Poll(env_.wall_clock->UtcSeconds(), config_.lockstep ? clock_.Now() : env_.wall_clock->LocalNow(), *cycle_);
     msg::ZoneState state;
     while (states_->Take(state)) {
       // A house over MQTT is the one source of steps; a ZoneState on DDS is not ours then.
@@ -535,7 +525,7 @@ Status EdgeAgent::Run(const std::atomic<bool>& stop) {
     }
     while (home_ && home_->TakeZoneState(state))
       if (!Refused(dds::CheckReceived(state))) HandleState(WithHomeReadings(state));
-    if (home_ && home_->DrivesSteps() && home_->StepDue(WallSeconds())) HandleState(WithHomeReadings(TimerState()));
+    if (home_ && home_->DrivesSteps() && home_->StepDue(env_.wall_clock->UtcSeconds())) HandleState(WithHomeReadings(TimerState()));
     if (!config_.lockstep) HoldForStaleReadings();
   }
   return Status::Ok();

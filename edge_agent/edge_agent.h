@@ -20,6 +20,7 @@
 
 #include <atomic>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -35,9 +36,19 @@
 
 namespace plugtherm::edge {
 
+// What the agent reads from the machine besides its config, injectable so a test can drive it.
+struct AgentEnv {
+  // Every wall time the agent reads (staleness, timers, local time when not in lockstep); null:
+  // SystemWallClock(). Not owned; must outlive the agent. (The trainer's answer timeout runs on
+  // std::chrono::steady_clock: an interval of this process, not a time of day.)
+  const WallClock* wall_clock = nullptr;
+  // The parent's process id, watched for AgentConfig::exit_with_parent; null: getppid().
+  std::function<int64_t()> parent_pid;
+};
+
 class EdgeAgent {
  public:
-  static Result<std::unique_ptr<EdgeAgent>> Create(const AgentConfig& config);
+  static Result<std::unique_ptr<EdgeAgent>> Create(const AgentConfig& config, AgentEnv env = {});
   ~EdgeAgent();
   // Serves until *stop becomes true. Never throws; bad input is logged and counted. An error:
   // the agent must not go on (its book is behind the trainer's).
@@ -45,7 +56,7 @@ class EdgeAgent {
 
  private:
   class RemoteRetrainer;
-  explicit EdgeAgent(AgentConfig config);
+  EdgeAgent(AgentConfig config, AgentEnv env);
   Status Start();
   // Continues from the state last committed in the state dir (nothing when it is new).
   Status Resume();
@@ -79,7 +90,8 @@ class EdgeAgent {
   void PublishTransition(const control::Transition& t);
 
   AgentConfig config_;
-  ManualClock clock_{0};
+  AgentEnv env_;
+  ManualClock clock_{0};  // the decision cycle's: wall local time, or ZoneState.time_s in lockstep
   std::unique_ptr<storage::TransitionsBook> book_;
   std::unique_ptr<storage::ModelRegistry> registry_;
   std::unique_ptr<dds::Node> node_;

@@ -118,6 +118,10 @@ target_link_libraries(plugtherm-edge-tests PRIVATE plugtherm_edge GTest::gtest_m
 target_compile_definitions(plugtherm-edge-tests PRIVATE PLUGTHERM_EDGE_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.example.toml"
   PLUGTHERM_EDGE_HOME_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.home.example.toml")
 gtest_discover_tests(plugtherm-edge-tests DISCOVERY_TIMEOUT 60)
+# The agent in-process on a wall clock the test moves (AgentEnv), over DDS domain 210.
+add_executable(plugtherm-agent-tests ../edge_agent/edge_agent_test.cc)
+target_link_libraries(plugtherm-agent-tests PRIVATE plugtherm_edge GTest::gtest_main)
+gtest_discover_tests(plugtherm-agent-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 # The agent in a home: a real mosquitto broker and a fake IIO tree (DDS domain 184); the
 # simulator as the house over MQTT (plugtherm-sim run --mqtt, DDS domain 185).
 add_executable(plugtherm-home-tests integration/home_mqtt_test.cc integration/mqtt_house_test.cc)

@@ -1,5 +1,7 @@
 #include "core/util/clock.h"
 
+#include <ctime>
+
 namespace plugtherm {
 namespace {
 
@@ -42,6 +44,28 @@ CivilTime ToCivil(LocalSeconds t) {
   c.second = static_cast<int>(secs % 60);
   c.day_of_year = static_cast<int>(days - DaysFromCivil(y, 1, 1));
   return c;
+}
+
+namespace {
+
+class SystemClock final : public WallClock {
+ public:
+  int64_t UtcSeconds() const override {
+    return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  }
+  LocalSeconds LocalNow() const override {
+    const std::time_t t = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&t, &local);
+    return static_cast<LocalSeconds>(t) + local.tm_gmtoff;
+  }
+};
+
+}  // namespace
+
+const WallClock& SystemWallClock() {
+  static const SystemClock clock;
+  return clock;
 }
 
 }  // namespace plugtherm
