@@ -107,7 +107,7 @@ TEST(AgentConfig, HomeValuesAreCheckedAndNamed) {
       {"[readings.outdoor_c]\nsource = \"iio\"\ndevice = \"/d\"\n", "reads only indoor_c and indoor_rh_pct"},
       {"[readings.indoor_c]\nsource = \"iio\"\n", "needs device"},
       {"[readings.indoor_c]\nsource = \"serial\"\n", "source must be"},
-      {"[readings.solar_w_m2]\nsource = \"constant\"\nvalue = 5000\n", "not a plausible value"},
+      {"[readings.solar_w_m2]\nsource = \"constant\"\nvalue = 5000\n", "implausible reading: solar_w_m2 = 5000 outside 0..1500"},
       {"[readings.outdoor_c]\nsource = \"mqtt\"\ntopic = \"a/+\"\n", "without wildcards"},
       {"[readings.indoor_c]\nsource = \"iio\"\ndevice = \"/d\"\nmax_age_s = 0\n", "readings.indoor_c.max_age_s"},
       {"[setpoint.mqtt]\ntopic = \"t\"\npayload = \"{temp}\"\n", "unknown placeholder {temp}"},

@@ -55,7 +55,8 @@ class EdgeAgent {
   Status Run(const std::atomic<bool>& stop);
 
  private:
-  class RemoteRetrainer;
+  class RemoteRetrainer;  // edge_agent/remote_retrainer.h
+  void LogLine(const std::string& line) const;
   EdgeAgent(AgentConfig config, AgentEnv env);
   Status Start();
   // Continues from the state last committed in the state dir (nothing when it is new).

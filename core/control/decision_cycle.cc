@@ -183,7 +183,6 @@ Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, uint8_t 
                                             SetpointSource& source) {
   if (rng_.Uniform() < epsilon_.epsilon()) {
     source = SetpointSource::kExploration;
-    ++stats_.explorations;
     if (allowed == learning::kAllActions) return static_cast<Action>(rng_.Below(learning::kActionCount));
     Action options[learning::kActionCount];
     uint32_t n = 0;
@@ -237,12 +236,10 @@ uint8_t DecisionCycle::PolicyActions(double pmv, LocalSeconds now) const {
 Action DecisionCycle::ChooseAction(const learning::QValues& q, double pmv, bool terminal, LocalSeconds now,
                                    SetpointSource& source) {
   if (terminal && !config_.comfort_guard) {
-    ++stats_.failsafe_actions;
     return FailsafeAction(pmv);
   }
   // The guard may take any move within the bounds.
   if (const auto guard = GuardAction(pmv, AllowedActions(config_, setpoint_c_))) {
-    ++stats_.failsafe_actions;
     if (*guard != Action::kKeep) {
       guard_away_ = AwayFromComfort(pmv);
       guard_hold_until_ = now + static_cast<int64_t>(config_.guard_hold_periods) * config_.period_s;
@@ -356,8 +353,6 @@ StateRecord DecisionCycle::SaveState() const {
   r.Put("stats.decisions", stats_.decisions);
   r.Put("stats.retrains", stats_.retrains);
   r.Put("stats.terminal_events", stats_.terminal_events);
-  r.Put("stats.failsafe_actions", stats_.failsafe_actions);
-  r.Put("stats.explorations", stats_.explorations);
   r.Put("stats.rejected_readings", stats_.rejected_readings);
   r.Put("stats.td_squared_sum", stats_.td_squared_sum);
   r.Put("stats.td_count", stats_.td_count);
@@ -392,8 +387,7 @@ Status DecisionCycle::RestoreState(const StateRecord& r) {
       r.Get("cycle.next_seq", next_seq), r.Get("cycle.last_trained_day", trained_day), r.Get("cycle.pending", has_pending),
       r.Get("cycle.guard_hold_until", hold_until), ParseAction(r, "cycle.guard_away", away),
       r.Get("cycle.setpoint_c", setpoint), r.Get("stats.decisions", st.decisions), r.Get("stats.retrains", st.retrains),
-      r.Get("stats.terminal_events", st.terminal_events), r.Get("stats.failsafe_actions", st.failsafe_actions),
-      r.Get("stats.explorations", st.explorations), r.Get("stats.rejected_readings", st.rejected_readings),
+      r.Get("stats.terminal_events", st.terminal_events), r.Get("stats.rejected_readings", st.rejected_readings),
       r.Get("stats.td_squared_sum", st.td_squared_sum), r.Get("stats.td_count", st.td_count),
   };
   for (const Status& s : got)

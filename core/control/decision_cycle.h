@@ -63,8 +63,6 @@ struct CycleStats {
   int64_t decisions = 0;
   int64_t retrains = 0;
   int64_t terminal_events = 0;
-  int64_t failsafe_actions = 0;
-  int64_t explorations = 0;
   int64_t rejected_readings = 0;
   double td_squared_sum = 0;
   int64_t td_count = 0;

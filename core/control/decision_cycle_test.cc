@@ -219,10 +219,10 @@ TEST(DecisionCycle, SavedStateResumesBitForBit) {
     o.indoor_c = 19 + (i * 7 % 9);  // past the comfort limit now and then: terminals, guard
     return o;
   };
-  int i = 0;
-  for (; i < 200; ++i) a.Step(reading(i));
+  int i = 0, explorations = 0;
+  for (; i < 200; ++i) explorations += a.Step(reading(i)).source == SetpointSource::kExploration;
   ASSERT_GT(a.cycle->stats().retrains, 1);
-  ASSERT_GT(a.cycle->stats().explorations, 0);
+  ASSERT_GT(explorations, 0);
   Fixture b(cfg, book->get());
   b.clock.Set(a.clock.Now());
   auto record = StateRecord::Parse(a.cycle->SaveState().text());

@@ -1,7 +1,6 @@
 #include "core/control/reading_rules.h"
 
-#include <cmath>
-#include <fmt/format.h>
+#include "core/util/range_check.h"
 
 namespace plugtherm::control {
 namespace {
@@ -25,9 +24,7 @@ std::optional<Reading> ParseReading(std::string_view name) {
 
 Status CheckReading(Reading r, double value) {
   const ReadingRule& rule = RuleFor(r);
-  if (std::isfinite(value) && value >= rule.lo && value <= rule.hi) return Status::Ok();
-  return Status::InvalidArgument(
-      fmt::format("reading {} = {} is not a plausible value ({}..{})", rule.name, value, rule.lo, rule.hi));
+  return CheckRanges({{rule.name, value, rule.lo, rule.hi}}, "implausible reading");
 }
 
 }  // namespace plugtherm::control

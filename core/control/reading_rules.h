@@ -21,7 +21,8 @@ struct ReadingRule {
 const ReadingRule& RuleFor(Reading r);
 // "indoor_c" -> kIndoorC; nothing for an unknown name.
 std::optional<Reading> ParseReading(std::string_view name);
-// Ok, or "reading <name> = <value> is not a plausible value (<lo>..<hi>)".
+// Ok, or "implausible reading: <name> = <value> outside <lo>..<hi>" (the one range rule,
+// util/range_check.h: NaN and inf are outside too).
 Status CheckReading(Reading r, double value);
 
 }  // namespace plugtherm::control

@@ -106,18 +106,15 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
       targets.col(j).setConstant(
           BellmanTarget(config_, frame, batch.costs[j], batch.terminal[static_cast<size_t>(j)], next_min[j]));
     rprop.Reset();
-    double mse = 0;
     for (int e = 0; e < config_.epochs; ++e) {
       const Eigen::MatrixXf& q = mlp.ForwardTrain(x, ws);
       output_gradient = (q - targets).cwiseProduct(mask);
-      mse = output_gradient.squaredNorm() * inv_n;
       output_gradient *= inv_n;
       mlp.Backward(output_gradient, ws, gradient);
       if (config_.weight_decay > 0) gradient += static_cast<float>(config_.weight_decay) * mlp.parameters();
       rprop.Step(mlp.parameters(), gradient);
       ++stats.epochs;
     }
-    stats.final_mse = mse;
     ++stats.iterations;
   }
   return stats;

@@ -57,7 +57,6 @@ struct RetrainStats {
   int samples = 0;
   int iterations = 0;
   int epochs = 0;
-  double final_mse = 0;  // of the last iteration, normalised-return units
 };
 
 class NfqTrainer {

@@ -71,9 +71,4 @@ Result<int64_t> ModelRegistry::MaxTrainedUpToSeq(const std::string& zone_id) con
   return *m ? (*m)->trained_up_to_seq : 0;
 }
 
-Result<std::vector<std::string>> ModelRegistry::Zones() const {
-  Statement q(*db_, "SELECT DISTINCT zone_id FROM models ORDER BY zone_id", "zones");
-  return q.TextColumn();
-}
-
 }  // namespace plugtherm::storage

@@ -38,7 +38,6 @@ class ModelRegistry {
   Status Save(const StoredModel& m);
   // The highest version stored for the zone, if any.
   Result<std::optional<StoredModel>> Latest(const std::string& zone_id) const;
-  Result<std::vector<std::string>> Zones() const;
   // The zone's model of that version, if stored.
   Result<std::optional<StoredModel>> Find(const std::string& zone_id, uint64_t version) const;
   // The largest trained_up_to_seq of any model of the zone, 0 if none: the book it came from

@@ -30,7 +30,6 @@ TEST(ModelRegistry, LatestIsTheHighestVersionAndSurvivesReopen) {
   auto none = (*r)->Latest("nosuch");
   ASSERT_TRUE(none.ok());
   EXPECT_FALSE(none->has_value());
-  EXPECT_EQ(*(*r)->Zones(), (std::vector<std::string>{"a", "b"}));
   std::filesystem::remove(path);
 }
 
@@ -109,7 +108,7 @@ TEST(ModelRegistry, LockedRegistryIsAnErrorNotNoModel) {
   {
     testutil::ExclusiveLock lock(path);
     EXPECT_FALSE((*r)->Latest("a").ok());
-    EXPECT_FALSE((*r)->Zones().ok());
+    EXPECT_FALSE((*r)->MaxTrainedUpToSeq("a").ok());
   }
   auto latest = (*r)->Latest("a");
   ASSERT_TRUE(latest.ok());

@@ -58,7 +58,7 @@ TEST_F(ReadingSetTest, VanishedOrGarbageFileHoldsThatReadingOnly) {
   Write("in_temp_input", "twenty\n");
   EXPECT_NE(set.Fill(o, 100).message().find("'twenty' is not a number"), std::string::npos);
   Write("in_temp_input", "250000\n");  // 250 C: the shared plausibility rule refuses it
-  EXPECT_NE(set.Fill(o, 100).message().find("reading indoor_c = 250 is not a plausible value (-20..60)"), std::string::npos);
+  EXPECT_NE(set.Fill(o, 100).message().find("implausible reading: indoor_c = 250 outside -20..60"), std::string::npos);
 }
 
 TEST_F(ReadingSetTest, MqttFieldPathStalenessAndBadPayloads) {

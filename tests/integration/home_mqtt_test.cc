@@ -280,7 +280,7 @@ TEST_F(HomeMqtt, HoldsThroughAVanishedSensorAndABrokerRestart) {
   EXPECT_NE(s["hold_reason"].get<std::string>().find("indoor_c: iio " + (iio_ / "in_temp_input").string()), std::string::npos)
       << s.dump();
   WriteSensor("in_temp_input", "99999999\n");  // 99999 C: impossible
-  s = ha_->WaitState([](const json& j) { return j["hold_reason"].get<std::string>().find("not a plausible value") != std::string::npos; });
+  s = ha_->WaitState([](const json& j) { return j["hold_reason"].get<std::string>().find("implausible reading") != std::string::npos; });
   ASSERT_FALSE(s.is_null()) << Log();
   WriteSensor("in_temp_input", "22000\n");
   OutdoorReports();

@@ -1,0 +1,62 @@
+#include "edge_agent/remote_retrainer.h"
+
+#include <chrono>
+
+#include "core/learning/q_model_codec.h"
+
+namespace plugtherm::edge {
+
+EdgeAgent::RemoteRetrainer::RemoteRetrainer(EdgeAgent& agent) : agent_(agent), fallback_(agent.config_.controller) {}
+
+Result<learning::QModel> EdgeAgent::RemoteRetrainer::Retrain(const control::RetrainRequest& r,
+                                                           const std::vector<control::Transition>& ts) {
+  if (auto answer = Ask(r)) {
+    ++agent_.remote_answered_;
+    agent_.trainer_reachable_ = true;
+    return std::move(*answer);
+  }
+  ++agent_.remote_fallbacks_;
+  return fallback_.Retrain(r, ts);
+}
+
+std::optional<learning::QModel> EdgeAgent::RemoteRetrainer::Ask(const control::RetrainRequest& r) {
+  const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(agent_.config_.remote_timeout_s * 1000));
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  // Requests are volatile: one written before a trainer has matched is lost, and we would wait
+  // out the whole timeout for nothing (a trainer that has just started, or restarted).
+  agent_.requests_->WaitForReaders(1, timeout);
+  if (Status s = agent_.requests_->Write(ToMessage(r)); !s.ok()) {
+    agent_.LogLine("train request not sent: " + s.message());
+    return std::nullopt;
+  }
+  while (std::chrono::steady_clock::now() < deadline) {
+    agent_.faults_.At("retrain", static_cast<int64_t>(r.request_id));
+    agent_.models_->Wait(std::chrono::milliseconds(20));
+    if (auto answer = agent_.TakeAnswer(r.request_id)) return answer;
+    if (agent_.TakeRefusal(r.request_id)) {
+      ++agent_.remote_refused_;
+      return std::nullopt;
+    }
+    // The trainer serves a request only once its book holds every transition it names, so
+    // the resends its watermarks ask for must go out while we wait.
+    agent_.DrainWatermarks();
+  }
+  if (agent_.trainer_reachable_) agent_.LogLine("trainer did not answer in time; training locally");
+  agent_.trainer_reachable_ = false;
+  return std::nullopt;
+}
+
+msg::TrainRequest EdgeAgent::RemoteRetrainer::ToMessage(const control::RetrainRequest& r) const {
+  msg::TrainRequest m;
+  m.zone_id(r.zone_id);
+  m.request_id(r.request_id);
+  m.up_to_seq(r.up_to_seq);
+  m.tradeoff(r.tradeoff);
+  m.init_seed(r.init_seed);
+  m.base_version(r.base_version);
+  m.base_model(learning::EncodeQModel(r.base_model));
+  m.config_digest(agent_.digest_);
+  return m;
+}
+
+}  // namespace plugtherm::edge
