@@ -18,16 +18,22 @@ namespace {
 
 constexpr int kDomain = 210;
 
+// An agent's config on a fresh state dir under `dir` (removed first).
+AgentConfig FreshConfig(const std::filesystem::path& dir, const char* zone) {
+  std::filesystem::remove_all(dir);
+  AgentConfig config;
+  config.zone_id = zone;
+  config.domain_id = kDomain;
+  config.state_dir = (dir / "state").string();
+  return config;
+}
+
 // An agent that hears no reading for stale_periods periods holds its set-point and says so in
 // AgentStatus. Periods are the product's 10 minutes: the hold comes when the test moves the
 // clock, which the system clock would take 20 minutes to do.
 TEST(EdgeAgentClock, HoldsWhenTheSensorGoesQuietForStalePeriods) {
   const auto dir = std::filesystem::temp_directory_path() / ("plugtherm_agent_clock_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  AgentConfig config;
-  config.zone_id = "quiet";
-  config.domain_id = kDomain;
-  config.state_dir = (dir / "state").string();
+  AgentConfig config = FreshConfig(dir, "quiet");
   config.stale_periods = 2;
   ManualWallClock wall(FromCivil(2026, 1, 5, 9, 0));
   auto agent = EdgeAgent::Create(config, {&wall, nullptr});
@@ -88,11 +94,7 @@ TEST(EdgeAgentClock, HoldsWhenTheSensorGoesQuietForStalePeriods) {
 // simulator died and the child was re-parented).
 TEST(EdgeAgentClock, StopsWhenTheParentIsGone) {
   const auto dir = std::filesystem::temp_directory_path() / ("plugtherm_agent_parent_" + std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  AgentConfig config;
-  config.zone_id = "orphan";
-  config.domain_id = kDomain;
-  config.state_dir = (dir / "state").string();
+  AgentConfig config = FreshConfig(dir, "orphan");
   config.exit_with_parent = true;
   std::atomic<int> asked{0};  // the first answer is the parent at start, every later one another
   auto agent = EdgeAgent::Create(config, {nullptr, [&asked] { return asked++ == 0 ? int64_t{100} : int64_t{1}; }});
