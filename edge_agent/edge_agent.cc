@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -18,22 +17,11 @@
 #include "core/storage/state_dir.h"
 #include "core/learning/q_model_codec.h"
 #include "edge_agent/model_acceptance.h"
+#include "edge_agent/remote_retrainer.h"
 #include "core/util/console.h"
 
 namespace plugtherm::edge {
 namespace {
-
-int64_t WallSeconds() {
-  return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-// Local civil time of the wall clock, the clock the controller's schedule uses on hardware.
-LocalSeconds LocalNow() {
-  const std::time_t t = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&t, &local);
-  return static_cast<LocalSeconds>(t) + local.tm_gmtoff;
-}
 
 void Log(const AgentConfig& c, const std::string& line) { PrintErr("plugtherm-edge[{}]: {}\n", c.zone_id, line); }
 
@@ -91,62 +79,17 @@ Status LockStateDir(const std::string& dir) {
 
 }  // namespace
 
-// Asks the trainer service and waits for the answer; when the trainer refuses or does not answer
-// in time, the embedded trainer retrains instead. Both compute the same function of the
-// request, so the result does not depend on which one answered.
-class EdgeAgent::RemoteRetrainer final : public control::Retrainer {
- public:
-  explicit RemoteRetrainer(EdgeAgent& agent) : agent_(agent), fallback_(agent.config_.controller) {}
-
-  Result<learning::QModel> Retrain(const control::RetrainRequest& r, const std::vector<control::Transition>& ts) override {
-    if (auto answer = Ask(r)) {
-      ++agent_.remote_answered_;
-      agent_.trainer_reachable_ = true;
-      return std::move(*answer);
-    }
-    ++agent_.remote_fallbacks_;
-    return fallback_.Retrain(r, ts);
-  }
-
- private:
-  // The trainer's model for `r`; nothing when it was not sent, was refused or timed out.
-  std::optional<learning::QModel> Ask(const control::RetrainRequest& r) {
-    const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(agent_.config_.remote_timeout_s * 1000));
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    // Requests are volatile: one written before a trainer has matched is lost, and we would wait
-    // out the whole timeout for nothing (a trainer that has just started, or restarted).
-    agent_.requests_->WaitForReaders(1, timeout);
-    if (Status s = agent_.requests_->Write(dds::ToMessage(r, agent_.digest_)); !s.ok()) {
-      Log(agent_.config_, "train request not sent: " + s.message());
-      return std::nullopt;
-    }
-    while (std::chrono::steady_clock::now() < deadline) {
-      agent_.faults_.At("retrain", static_cast<int64_t>(r.request_id));
-      agent_.models_->Wait(std::chrono::milliseconds(20));
-      if (auto answer = agent_.TakeAnswer(r.request_id)) return answer;
-      if (agent_.TakeRefusal(r.request_id)) {
-        ++agent_.remote_refused_;
-        return std::nullopt;
-      }
-      // The trainer serves a request only once its book holds every transition it names, so
-      // the resends its watermarks ask for must go out while we wait.
-      agent_.DrainWatermarks();
-    }
-    if (agent_.trainer_reachable_) Log(agent_.config_, "trainer did not answer in time; training locally");
-    agent_.trainer_reachable_ = false;
-    return std::nullopt;
-  }
-
-  EdgeAgent& agent_;
-  control::EmbeddedRetrainer fallback_;
-};
-
-EdgeAgent::EdgeAgent(AgentConfig config) : config_(std::move(config)) {}
+EdgeAgent::EdgeAgent(AgentConfig config, AgentEnv env) : config_(std::move(config)), env_(std::move(env)) {
+  if (env_.wall_clock == nullptr) env_.wall_clock = &SystemWallClock();
+  if (!env_.parent_pid) env_.parent_pid = [] { return static_cast<int64_t>(getppid()); };
+}
 EdgeAgent::~EdgeAgent() = default;
 
-Result<std::unique_ptr<EdgeAgent>> EdgeAgent::Create(const AgentConfig& config) {
+void EdgeAgent::LogLine(const std::string& line) const { Log(config_, line); }
+
+Result<std::unique_ptr<EdgeAgent>> EdgeAgent::Create(const AgentConfig& config, AgentEnv env) {
   if (Status s = ValidateAgentConfig(config); !s.ok()) return s;
-  std::unique_ptr<EdgeAgent> agent(new EdgeAgent(config));
+  std::unique_ptr<EdgeAgent> agent(new EdgeAgent(config, std::move(env)));
   if (Status s = agent->Start(); !s.ok()) return s;
   return agent;
 }
@@ -202,7 +145,7 @@ Status EdgeAgent::Start() {
   auto home = HomeLink::Create(config_, [this](const std::string& line) { Log(config_, line); });
   if (!home.ok()) return home.status();
   home_ = std::move(home).value();
-  last_state_wall_s_ = WallSeconds();
+  last_state_wall_s_ = env_.wall_clock->UtcSeconds();
   return Status::Ok();
 }
 
@@ -241,7 +184,7 @@ Status EdgeAgent::Resume() {
                                           config_.state_dir, version));
   auto model = learning::DecodeQModel((*stored)->bytes, config_.controller.network);
   if (!model.ok()) return Status::Corruption(fmt::format("state dir {}: stored model: {}", config_.state_dir, model.status().message()));
-  cycle_->SetModel(std::move(model).value(), version);
+  cycle_->SetModel(std::move(model).value(), version, (*stored)->trained_up_to_seq);
   Log(config_, fmt::format("resumed: model version {}, {} transitions in the book, last step {}", version,
                            cycle_->transitions().size(), last_step_));
   return Status::Ok();
@@ -301,7 +244,7 @@ msg::ZoneState EdgeAgent::WithHomeReadings(msg::ZoneState state) {
   hold_reason_.clear();
   if (!home_) return state;
   control::Observation o = dds::ToObservation(state);
-  if (Status s = home_->FillReadings(o, WallSeconds()); !s.ok()) hold_reason_ = s.message();
+  if (Status s = home_->FillReadings(o, env_.wall_clock->UtcSeconds()); !s.ok()) hold_reason_ = s.message();
   dds::SetReadings(o, state);
   return state;
 }
@@ -310,7 +253,7 @@ msg::ZoneState EdgeAgent::TimerState() {
   msg::ZoneState s;
   s.zone_id(config_.zone_id);
   s.step(++timer_steps_);
-  s.time_s(LocalNow());
+  s.time_s(env_.wall_clock->LocalNow());
   const double unread = std::nan("");  // a reading no source fills holds the step
   control::Observation o{unread, unread, unread, unread, unread, 0};  // no meter: the cost sees comfort only
   dds::SetReadings(o, s);
@@ -380,7 +323,7 @@ bool EdgeAgent::Refused(const Status& s) {
 
 void EdgeAgent::InstallModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq) {
   const std::vector<uint8_t> bytes = learning::EncodeQModel(model);
-  cycle_->SetModel(std::move(model), version);
+  cycle_->SetModel(std::move(model), version, trained_up_to_seq);
   if (Status s = registry_->Save({config_.zone_id, version, trained_up_to_seq, bytes}); !s.ok())
     Log(config_, "registry: " + s.message());
 }
@@ -452,7 +395,8 @@ void EdgeAgent::HandleState(const msg::ZoneState& state) {
     return;
   }
   if (config_.lockstep) last_step_ = state.step();
-  clock_.Set(config_.lockstep ? state.time_s() : LocalNow());
+  last_state_wall_s_ = env_.wall_clock->UtcSeconds();  // staleness counts from the reading, before its answer
+  clock_.Set(config_.lockstep ? state.time_s() : env_.wall_clock->LocalNow());
   const control::Decision d = home_ ? home_->Decide(*cycle_, dds::ToObservation(state), clock_.Now())
                                     : cycle_->Step(dds::ToObservation(state));
   // The cycle installed its retrain's result itself; saving it is ours. No transition follows a
@@ -465,7 +409,6 @@ void EdgeAgent::HandleState(const msg::ZoneState& state) {
   if (config_.lockstep) faults_.At("answer", state.step());
   Answer(state, d);
   last_state_ = state;
-  last_state_wall_s_ = WallSeconds();
 }
 
 void EdgeAgent::Answer(const msg::ZoneState& state, const control::Decision& d) {
@@ -474,7 +417,7 @@ void EdgeAgent::Answer(const msg::ZoneState& state, const control::Decision& d) 
 }
 
 void EdgeAgent::HoldForStaleReadings() {
-  const int64_t now = WallSeconds();
+  const int64_t now = env_.wall_clock->UtcSeconds();
   const int64_t limit = static_cast<int64_t>(config_.stale_periods) * config_.controller.period_s;
   if (now - last_state_wall_s_ < limit || now - last_hold_wall_s_ < config_.controller.period_s) return;
   last_hold_wall_s_ = now;
@@ -490,12 +433,12 @@ void EdgeAgent::HoldForStaleReadings() {
 }
 
 Status EdgeAgent::Run(const std::atomic<bool>& stop) {
-  const pid_t parent = getppid();
+  const int64_t parent = env_.parent_pid();
   // A restart after the last step was committed but before its status went out.
   if (config_.lockstep && last_step_ >= 0) RepeatAnswer(last_step_);
   while (!stop.load()) {
     if (!fatal_.ok()) return fatal_;
-    if (config_.exit_with_parent && getppid() != parent) {
+    if (config_.exit_with_parent && env_.parent_pid() != parent) {
       Log(config_, "parent process gone: stopping");
       return Status::Ok();
     }
@@ -503,7 +446,7 @@ Status EdgeAgent::Run(const std::atomic<bool>& stop) {
     else states_->Wait(std::chrono::milliseconds(50));
     DrainModelUpdates();
     DrainWatermarks();
-    if (home_) home_->Poll(WallSeconds(), config_.lockstep ? clock_.Now() : LocalNow(), *cycle_);
+    if (home_) home_->Poll(env_.wall_clock->UtcSeconds(), config_.lockstep ? clock_.Now() : env_.wall_clock->LocalNow(), *cycle_);
     msg::ZoneState state;
     while (states_->Take(state)) {
       // A house over MQTT is the one source of steps; a ZoneState on DDS is not ours then.
@@ -512,7 +455,7 @@ Status EdgeAgent::Run(const std::atomic<bool>& stop) {
     }
     while (home_ && home_->TakeZoneState(state))
       if (!Refused(dds::CheckReceived(state))) HandleState(WithHomeReadings(state));
-    if (home_ && home_->DrivesSteps() && home_->StepDue(WallSeconds())) HandleState(WithHomeReadings(TimerState()));
+    if (home_ && home_->DrivesSteps() && home_->StepDue(env_.wall_clock->UtcSeconds())) HandleState(WithHomeReadings(TimerState()));
     if (!config_.lockstep) HoldForStaleReadings();
   }
   return Status::Ok();

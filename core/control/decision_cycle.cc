@@ -9,6 +9,11 @@
 namespace plugtherm::control {
 namespace {
 
+// A retrain's seed for fresh weights: seed * stride + up_to_seq. The stride, a prime above any
+// book's length, keeps every (seed, up_to_seq) pair on its own seed. Part of the retrain
+// contract: the trainer service reproduces a request from the seed it carries.
+constexpr uint64_t kRetrainSeedStride = 1000003;
+
 learning::StateVector ToState(const Observation& o) {
   return {static_cast<float>(o.outdoor_c), static_cast<float>(o.solar_w_m2), static_cast<float>(o.indoor_rh_pct),
           static_cast<float>(o.indoor_c)};
@@ -135,12 +140,10 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   d.transition_recorded = true;
   if (t.manual) return t.terminal;  // no action of ours to evaluate
 
-  const double gamma = config_.nfq.gamma;
   const Action next_best = Greedy(q_next, AllowedActions(config_, t.setpoint_c));
-  const double target = t.terminal && config_.terminals_end_episodes
-                            ? config_.nfq.terminal_q
-                            : (1 - gamma) * StepCost(config_, cost_, t.energy_kwh, t.next_pmv) +
-                                  gamma * q_next[static_cast<size_t>(next_best)];
+  const float cost = static_cast<float>(StepCost(config_, cost_, t.energy_kwh, t.next_pmv));
+  const float target = learning::BellmanTarget(config_.nfq, target_frame_, cost, t.terminal && config_.terminals_end_episodes,
+                                               q_next[static_cast<size_t>(next_best)]);
   d.td_error = target - model_.Evaluate(p.features)[static_cast<size_t>(p.action)];
   epsilon_.Update(d.td_error);
   stats_.td_squared_sum += d.td_error * d.td_error;
@@ -149,9 +152,11 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   return t.terminal;
 }
 
-void DecisionCycle::SetModel(learning::QModel model, uint64_t version) {
+void DecisionCycle::SetModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq) {
   model_ = std::move(model);
+  target_frame_ = TargetFrameOf(config_, model_, transitions_, trained_up_to_seq, config_.tradeoff);
   model_version_ = version;
+  model_trained_up_to_seq_ = trained_up_to_seq;
   model_trained_ = true;
 }
 
@@ -162,13 +167,13 @@ bool DecisionCycle::Retrain() {
   request.request_id = ++retrain_requests_;
   request.up_to_seq = transitions_.back().seq;
   request.tradeoff = config_.tradeoff;
-  request.init_seed = config_.seed * 1000003ULL + static_cast<uint64_t>(request.up_to_seq);
+  request.init_seed = config_.seed * kRetrainSeedStride + static_cast<uint64_t>(request.up_to_seq);
   request.base_version = model_version_;
   request.base_model = model_;
   Retrainer& retrainer = options_.retrainer ? *options_.retrainer : embedded_;
   auto retrained = retrainer.Retrain(request, transitions_);
   if (!retrained.ok()) return false;
-  SetModel(std::move(retrained).value(), model_version_ + 1);
+  SetModel(std::move(retrained).value(), model_version_ + 1, request.up_to_seq);
   last_retrain_time_ = clock_->Now();
   ++stats_.retrains;
   return true;
@@ -178,7 +183,6 @@ Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, uint8_t 
                                             SetpointSource& source) {
   if (rng_.Uniform() < epsilon_.epsilon()) {
     source = SetpointSource::kExploration;
-    ++stats_.explorations;
     if (allowed == learning::kAllActions) return static_cast<Action>(rng_.Below(learning::kActionCount));
     Action options[learning::kActionCount];
     uint32_t n = 0;
@@ -232,12 +236,10 @@ uint8_t DecisionCycle::PolicyActions(double pmv, LocalSeconds now) const {
 Action DecisionCycle::ChooseAction(const learning::QValues& q, double pmv, bool terminal, LocalSeconds now,
                                    SetpointSource& source) {
   if (terminal && !config_.comfort_guard) {
-    ++stats_.failsafe_actions;
     return FailsafeAction(pmv);
   }
   // The guard may take any move within the bounds.
   if (const auto guard = GuardAction(pmv, AllowedActions(config_, setpoint_c_))) {
-    ++stats_.failsafe_actions;
     if (*guard != Action::kKeep) {
       guard_away_ = AwayFromComfort(pmv);
       guard_hold_until_ = now + static_cast<int64_t>(config_.guard_hold_periods) * config_.period_s;
@@ -351,8 +353,6 @@ StateRecord DecisionCycle::SaveState() const {
   r.Put("stats.decisions", stats_.decisions);
   r.Put("stats.retrains", stats_.retrains);
   r.Put("stats.terminal_events", stats_.terminal_events);
-  r.Put("stats.failsafe_actions", stats_.failsafe_actions);
-  r.Put("stats.explorations", stats_.explorations);
   r.Put("stats.rejected_readings", stats_.rejected_readings);
   r.Put("stats.td_squared_sum", stats_.td_squared_sum);
   r.Put("stats.td_count", stats_.td_count);
@@ -387,8 +387,7 @@ Status DecisionCycle::RestoreState(const StateRecord& r) {
       r.Get("cycle.next_seq", next_seq), r.Get("cycle.last_trained_day", trained_day), r.Get("cycle.pending", has_pending),
       r.Get("cycle.guard_hold_until", hold_until), ParseAction(r, "cycle.guard_away", away),
       r.Get("cycle.setpoint_c", setpoint), r.Get("stats.decisions", st.decisions), r.Get("stats.retrains", st.retrains),
-      r.Get("stats.terminal_events", st.terminal_events), r.Get("stats.failsafe_actions", st.failsafe_actions),
-      r.Get("stats.explorations", st.explorations), r.Get("stats.rejected_readings", st.rejected_readings),
+      r.Get("stats.terminal_events", st.terminal_events), r.Get("stats.rejected_readings", st.rejected_readings),
       r.Get("stats.td_squared_sum", st.td_squared_sum), r.Get("stats.td_count", st.td_count),
   };
   for (const Status& s : got)

@@ -45,10 +45,15 @@ struct ZoneRun {
   int64_t over_05 = 0, over_075 = 0;
 };
 
+// The warm-up weeks before scoring hold the zone in a wide comfort band, so that every controller
+// starts its scored season from the same thermal state, whatever it would have done.
+constexpr double kWarmupHeatBelowC = 20;
+constexpr double kWarmupCoolAboveC = 26;
+
 void AccumulateComfort(ZoneRun& z, const zone::ZoneStepResult& r, const building::BuildingSpec& b,
                        const control::ComfortAssumptions& comfort, int month, bool summer) {
   auto pmv = comfort.Pmv(r.air_c, r.relative_humidity_pct, r.mean_radiant_c, month);
-  const double a = pmv.ok() ? std::fabs(*pmv) : 3.0;
+  const double a = control::AbsPmvOrWorst(pmv);
   z.abs_pmv_sum += a;
   z.over_05 += a > 0.5;
   z.over_075 += a > 0.75;
@@ -189,7 +194,7 @@ class SeasonZones final : public SteppedZones {
     const bool warmup = s < timeline_.warmup_steps;
     controllers::ControllerCommand cmd;
     if (warmup) {
-      cmd.hvac = occupied ? zone::HvacCommand::Deadband(20, 26) : zone::HvacCommand::Off();
+      cmd.hvac = occupied ? zone::HvacCommand::Deadband(kWarmupHeatBelowC, kWarmupCoolAboveC) : zone::HvacCommand::Off();
     } else {
       cmd = z.controller->Collect();
       if (Status st = host_.status(); !st.ok()) return st;

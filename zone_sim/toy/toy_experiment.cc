@@ -41,7 +41,7 @@ class ToyRun final : public experiment::SteppedZones {
     const bool scored = i >= scored_from_;
     if (occupied_ && scored) {
       auto pmv = cfg_.comfort.Pmv(obs_.indoor_c, obs_.indoor_rh_pct, NAN, ToCivil(now_).month);
-      const double a = pmv.ok() ? std::fabs(*pmv) : 3.0;
+      const double a = control::AbsPmvOrWorst(pmv);
       abs_pmv_sum_ += a;
       over_ += a > cfg_.comfort_limit;
       ++kpis_.occupied_steps;
