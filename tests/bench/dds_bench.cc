@@ -27,7 +27,7 @@ namespace {
 
 struct LiveAgent {
   std::filesystem::path dir;
-  std::unique_ptr<distributed::ChildProcess> agent;
+  std::unique_ptr<sim::distributed::ChildProcess> agent;
   std::unique_ptr<dds::Node> node;
   std::optional<dds::Writer<msg::ZoneState>> states;
   std::optional<dds::Reader<msg::Setpoint>> setpoints;
@@ -49,7 +49,7 @@ struct LiveAgent {
       options.identity = dds::kSimIdentity;
       options.write_partitions = {"bench"};
     }
-    agent = std::make_unique<distributed::ChildProcess>("plugtherm-edge", args, (dir / "edge.log").string());
+    agent = std::make_unique<sim::distributed::ChildProcess>("plugtherm-edge", args, (dir / "edge.log").string());
     if (!agent->Start().ok()) std::abort();
     node = std::move(dds::Node::Create(options)).value();
     states.emplace(*node->MakeWriter<msg::ZoneState>());
@@ -123,22 +123,22 @@ void BM_EdgeResidentMemory(benchmark::State& state) {
 BENCHMARK(BM_EdgeResidentMemory)->Arg(0)->Arg(1)->Iterations(10);
 
 void BM_LockstepZones(benchmark::State& state) {
-  static auto building = building::LoadBuildingSpec(PLUGTHERM_BENCH_DATA_DIR "/buildings/athens_office.toml");
-  static auto epw = weather::ReadEpw(PLUGTHERM_BENCH_DATA_DIR "/weather/GRC_Athens.167160_IWEC.epw");
-  static const weather::WeatherSeries weather(*epw);
+  static auto building = sim::building::LoadBuildingSpec(PLUGTHERM_BENCH_DATA_DIR "/buildings/athens_office.toml");
+  static auto epw = sim::weather::ReadEpw(PLUGTHERM_BENCH_DATA_DIR "/weather/GRC_Athens.167160_IWEC.epw");
+  static const sim::weather::WeatherSeries weather(*epw);
   double zone_steps = 0, seconds = 0;
   for (auto _ : state) {
-    experiment::RunOptions o;
+    sim::experiment::RunOptions o;
     o.building = &*building;
     o.weather = &weather;
-    o.season = experiment::Season::kSummer;
+    o.season = sim::experiment::Season::kSummer;
     o.days = 1;
     o.zones = static_cast<int>(state.range(0));
-    o.controller = *controllers::ParseControllerSpec("nfq");
-    distributed::CosimOptions cosim;
+    o.controller = *sim::controllers::ParseControllerSpec("nfq");
+    sim::distributed::CosimOptions cosim;
     cosim.domain_id = 183;
     cosim.bin_dir = std::filesystem::path(PLUGTHERM_EDGE_BIN).parent_path().string();
-    auto r = distributed::RunDistributedSeason(o, cosim);
+    auto r = sim::distributed::RunDistributedSeason(o, cosim);
     if (!r.ok()) {
       state.SkipWithError(r.status().ToString().c_str());
       return;

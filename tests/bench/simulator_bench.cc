@@ -20,16 +20,16 @@ namespace plugtherm {
 namespace {
 
 struct Athens {
-  building::BuildingSpec building;
-  weather::WeatherSeries weather;
+  sim::building::BuildingSpec building;
+  sim::weather::WeatherSeries weather;
 };
 
 const Athens& Scenario() {
   static const Athens a = [] {
-    auto b = building::LoadBuildingSpec(PLUGTHERM_BENCH_DATA_DIR "/buildings/athens_office.toml");
-    auto w = weather::ReadEpw(PLUGTHERM_BENCH_DATA_DIR "/weather/GRC_Athens.167160_IWEC.epw");
+    auto b = sim::building::LoadBuildingSpec(PLUGTHERM_BENCH_DATA_DIR "/buildings/athens_office.toml");
+    auto w = sim::weather::ReadEpw(PLUGTHERM_BENCH_DATA_DIR "/weather/GRC_Athens.167160_IWEC.epw");
     if (!b.ok() || !w.ok()) std::abort();
-    return Athens{*b, weather::WeatherSeries(std::move(w).value())};
+    return Athens{*b, sim::weather::WeatherSeries(std::move(w).value())};
   }();
   return a;
 }
@@ -38,13 +38,13 @@ void BM_YearOfRbcSteps(benchmark::State& state) {
   const Athens& a = Scenario();
   for (auto _ : state) {
     // Drivers (weather, sun, gains) are part of the cost: they are built for every run.
-    const zone::Drivers d = zone::BuildDrivers(a.building, a.weather, 0, 52560, 600);
-    zone::Zone z(a.building, 21.0);
+    const sim::zone::Drivers d = sim::zone::BuildDrivers(a.building, a.weather, 0, 52560, 600);
+    sim::zone::Zone z(a.building, 21.0);
     double energy = 0;
     for (const auto& step : d.steps) {
       const int hour = static_cast<int>((step.seconds_of_year % 86400) / 3600);
       const bool occupied = hour >= 6 && hour < 21;
-      energy += z.Step(step, 600, occupied ? zone::HvacCommand::Setpoint(22) : zone::HvacCommand::Off(), occupied ? 2 : 0)
+      energy += z.Step(step, 600, occupied ? sim::zone::HvacCommand::Setpoint(22) : sim::zone::HvacCommand::Off(), occupied ? 2 : 0)
                     .electricity_kwh;
     }
     benchmark::DoNotOptimize(energy);
@@ -56,14 +56,14 @@ BENCHMARK(BM_YearOfRbcSteps)->Unit(benchmark::kMillisecond);
 void RunSeason(benchmark::State& state, const char* controller) {
   const Athens& a = Scenario();
   for (auto _ : state) {
-    experiment::RunOptions o;
+    sim::experiment::RunOptions o;
     o.building = &a.building;
     o.weather = &a.weather;
-    o.season = experiment::Season::kWinter;
-    o.controller = *controllers::ParseControllerSpec(controller);
+    o.season = sim::experiment::Season::kWinter;
+    o.controller = *sim::controllers::ParseControllerSpec(controller);
     o.config = control::PresetConfig(o.controller.variant);
     o.config.tradeoff = 0.5;
-    auto r = experiment::RunSeason(o);
+    auto r = sim::experiment::RunSeason(o);
     benchmark::DoNotOptimize(r);
   }
 }
@@ -89,16 +89,16 @@ void BM_SeasonZones(benchmark::State& state) {
   double peak_mb = 0;
   for (auto _ : state) {
     ResetPeakRss();
-    experiment::RunOptions o;
+    sim::experiment::RunOptions o;
     o.building = &a.building;
     o.weather = &a.weather;
-    o.season = experiment::Season::kWinter;
+    o.season = sim::experiment::Season::kWinter;
     o.zones = zones;
     o.threads = threads;
-    o.controller = *controllers::ParseControllerSpec("nfq");
+    o.controller = *sim::controllers::ParseControllerSpec("nfq");
     o.config = control::PresetConfig(o.controller.variant);
     o.config.tradeoff = 0.5;
-    auto r = experiment::RunSeason(o);
+    auto r = sim::experiment::RunSeason(o);
     if (!r.ok()) {
       state.SkipWithError(r.status().ToString().c_str());
       return;

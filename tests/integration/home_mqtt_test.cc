@@ -123,7 +123,7 @@ class HomeMqtt : public ::testing::Test {
         << "[readings.solar_w_m2]\nsource = \"constant\"\nvalue = 0\n"
         << "[setpoint.mqtt]\ntopic = \"test/trv/set\"\npayload = '{\"current_heating_setpoint\": {setpoint}, \"system_mode\": \"{mode}\"}'\n"
         << "[home_assistant]\nname = \"Living room\"\nmanual_hold_hours = " << manual_hold_hours << "\n";
-    agent_ = std::make_unique<distributed::ChildProcess>(
+    agent_ = std::make_unique<sim::distributed::ChildProcess>(
         "plugtherm-edge", std::vector<std::string>{PLUGTHERM_EDGE_BIN, "--config", (dir_ / "edge.toml").string()},
         (dir_ / "edge.log").string());
     ASSERT_TRUE(agent_->Start().ok());
@@ -140,7 +140,7 @@ class HomeMqtt : public ::testing::Test {
   std::filesystem::path dir_, iio_;
   std::unique_ptr<testing::MosquittoBroker> broker_;
   std::unique_ptr<Observer> ha_;
-  std::unique_ptr<distributed::ChildProcess> agent_;
+  std::unique_ptr<sim::distributed::ChildProcess> agent_;
 };
 
 // The discovery config of the climate entity, field by field (Home Assistant's MQTT climate

@@ -53,7 +53,7 @@ class ModelRejection : public ::testing::Test {
     std::vector<std::string> args{PLUGTHERM_EDGE_BIN, "--zone", kZone, "--domain", std::to_string(kDomain), "--state-dir",
                                   (dir_ / "edge").string(), "--lockstep"};
     args.insert(args.end(), extra.begin(), extra.end());
-    agent_ = std::make_unique<distributed::ChildProcess>("plugtherm-edge", args, (dir_ / "edge.log").string());
+    agent_ = std::make_unique<sim::distributed::ChildProcess>("plugtherm-edge", args, (dir_ / "edge.log").string());
     ASSERT_TRUE(agent_->Start().ok());
   }
 
@@ -62,7 +62,7 @@ class ModelRejection : public ::testing::Test {
     std::vector<std::string> args{PLUGTHERM_TRAINER_BIN, "--domain", std::to_string(kDomain), "--state-dir",
                                   (dir_ / name).string()};
     args.insert(args.end(), extra.begin(), extra.end());
-    trainer_ = std::make_unique<distributed::ChildProcess>("plugtherm-trainer", args, (dir_ / (name + ".log")).string());
+    trainer_ = std::make_unique<sim::distributed::ChildProcess>("plugtherm-trainer", args, (dir_ / (name + ".log")).string());
     ASSERT_TRUE(trainer_->Start().ok());
     // Its writers exist once it names its digest; a request sent before it matches is lost.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -146,8 +146,8 @@ class ModelRejection : public ::testing::Test {
   }
 
   std::filesystem::path dir_;
-  std::unique_ptr<distributed::ChildProcess> agent_;
-  std::unique_ptr<distributed::ChildProcess> trainer_;
+  std::unique_ptr<sim::distributed::ChildProcess> agent_;
+  std::unique_ptr<sim::distributed::ChildProcess> trainer_;
   std::unique_ptr<dds::Node> node_;
   std::optional<dds::Writer<msg::ZoneState>> states_;
   std::optional<dds::Writer<msg::ModelUpdate>> models_;

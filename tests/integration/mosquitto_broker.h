@@ -51,7 +51,7 @@ class MosquittoBroker {
   }
   // Starts it and waits until it accepts connections.
   bool Start() {
-    process_ = std::make_unique<distributed::ChildProcess>(
+    process_ = std::make_unique<sim::distributed::ChildProcess>(
         "mosquitto", std::vector<std::string>{kMosquittoBin, "-c", (dir_ / "mosquitto.conf").string()},
         (dir_ / "mosquitto.log").string());
     if (!process_->Start().ok()) return false;
@@ -71,7 +71,7 @@ class MosquittoBroker {
  private:
   std::filesystem::path dir_;
   int port_;
-  std::unique_ptr<distributed::ChildProcess> process_;
+  std::unique_ptr<sim::distributed::ChildProcess> process_;
 };
 
 }  // namespace plugtherm::testing

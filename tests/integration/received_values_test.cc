@@ -37,7 +37,7 @@ TEST(ReceivedValues, SamplesBreakingTheirRuleAreRefusedAndCounted) {
   const auto dir = std::filesystem::temp_directory_path() / ("plugtherm_values_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  distributed::ChildProcess agent("plugtherm-edge",
+  sim::distributed::ChildProcess agent("plugtherm-edge",
                                   {PLUGTHERM_EDGE_BIN, "--zone", kZone, "--domain", std::to_string(kDomain), "--state-dir",
                                    (dir / "edge").string(), "--lockstep", "--trainer", "embedded"},
                                   (dir / "edge.log").string());

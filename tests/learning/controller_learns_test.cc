@@ -5,7 +5,7 @@
 
 #include "zone_sim/toy/toy_experiment.h"
 
-namespace plugtherm::toy {
+namespace plugtherm::sim::toy {
 namespace {
 
 constexpr int kDays = 28;
@@ -59,4 +59,4 @@ TEST(ControllerLearns, RunsAreDeterministic) {
 }
 
 }  // namespace
-}  // namespace plugtherm::toy
+}  // namespace plugtherm::sim::toy

@@ -6,7 +6,7 @@
 #include "core/util/range_check.h"
 #include "core/util/toml_keys.h"
 
-namespace plugtherm::building {
+namespace plugtherm::sim::building {
 namespace {
 
 constexpr double kKelvin = 273.15;
@@ -234,4 +234,4 @@ Result<BuildingSpec> LoadBuildingSpec(const std::string& path) {
   return spec;
 }
 
-}  // namespace plugtherm::building
+}  // namespace plugtherm::sim::building

@@ -11,7 +11,7 @@
 #include "zone_sim/solar/solar.h"
 #include "zone_sim/thermal/iso13790_zone.h"
 
-namespace plugtherm::building {
+namespace plugtherm::sim::building {
 
 struct OpaqueSurface {
   std::string name;
@@ -104,4 +104,4 @@ struct BuildingSpec {
 
 Result<BuildingSpec> LoadBuildingSpec(const std::string& path);
 
-}  // namespace plugtherm::building
+}  // namespace plugtherm::sim::building

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
-namespace plugtherm::building {
+namespace plugtherm::sim::building {
 namespace {
 
 const std::string kBuildings = std::string(PLUGTHERM_TEST_DATA_DIR) + "/buildings/";
@@ -97,4 +97,4 @@ TEST(HeatPump, CopFallsAsTheLiftGrows) {
 }
 
 }  // namespace
-}  // namespace plugtherm::building
+}  // namespace plugtherm::sim::building

@@ -9,7 +9,7 @@
 #include "zone_sim/experiment/report.h"
 #include "zone_sim/weather/epw.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 namespace {
 
 struct BestestArgs {
@@ -70,4 +70,4 @@ void RegisterBestestCommand(CLI::App& app) {
   cmd->final_callback([args] { throw CLI::RuntimeError(RunBestestCommand(*args)); });
 }
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

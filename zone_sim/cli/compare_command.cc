@@ -11,7 +11,7 @@
 #include "zone_sim/experiment/report.h"
 #include "core/util/console.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 namespace {
 
 struct CompareArgs {
@@ -100,4 +100,4 @@ void RegisterCompareCommand(CLI::App& app) {
   cmd->final_callback([args] { throw CLI::RuntimeError(RunCompareCommand(*args)); });
 }
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

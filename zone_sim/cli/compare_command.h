@@ -4,6 +4,6 @@
 
 #include <CLI/CLI.hpp>
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 void RegisterCompareCommand(CLI::App& app);
 }

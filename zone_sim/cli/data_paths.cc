@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 
 std::string DataPath(const std::string& relative) {
   const char* dir = std::getenv("PLUGTHERM_DATA_DIR");
@@ -23,4 +23,4 @@ int Fail(const Status& s) {
   return 2;
 }
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

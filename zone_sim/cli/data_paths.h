@@ -5,7 +5,7 @@
 
 #include "core/util/status.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 
 // A file under zone_sim/data/: PLUGTHERM_DATA_DIR if set, else the source tree's copy.
 std::string DataPath(const std::string& relative);
@@ -14,4 +14,4 @@ std::string ExecutableDir();
 // Prints "plugtherm-sim: <status>" to stderr and returns the exit code 2.
 int Fail(const Status& s);
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

@@ -7,7 +7,7 @@
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/toy/toy_experiment.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 namespace {
 
 struct DemoArgs {
@@ -58,9 +58,9 @@ void RegisterLearnDemoCommand(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
   CLI::App* cmd = app.add_subcommand("learn-demo", "NFQ controller vs fixed set-points on the toy zone");
   cmd->add_option("--days", args->days, "simulated days")->check(CLI::Range(1, 365));
-  cmd->add_option("--seed", args->seed, "seed of every random choice")->check(cli::kCount);
+  cmd->add_option("--seed", args->seed, "seed of every random choice")->check(plugtherm::cli::kCount);
   cmd->add_option("--book", args->book, "Transitions Book path prefix (default: in memory)");
   cmd->final_callback([args] { throw CLI::RuntimeError(RunDemo(*args)); });
 }
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

@@ -14,12 +14,12 @@ int main(int argc, char** argv) {
   CLI::App app{"plugtherm-sim: zone simulator, experiments and comfort tools"};
   app.set_version_flag("--version", "plugtherm-sim " PLUGTHERM_VERSION);
   app.require_subcommand(1);
-  plugtherm::sim_cli::RegisterPmvCommand(app);
-  plugtherm::sim_cli::RegisterLearnDemoCommand(app);
-  plugtherm::sim_cli::RegisterBestestCommand(app);
-  plugtherm::sim_cli::RegisterRunCommand(app);
-  plugtherm::sim_cli::RegisterTable1Command(app);
-  plugtherm::sim_cli::RegisterCompareCommand(app);
+  plugtherm::sim::cli::RegisterPmvCommand(app);
+  plugtherm::sim::cli::RegisterLearnDemoCommand(app);
+  plugtherm::sim::cli::RegisterBestestCommand(app);
+  plugtherm::sim::cli::RegisterRunCommand(app);
+  plugtherm::sim::cli::RegisterTable1Command(app);
+  plugtherm::sim::cli::RegisterCompareCommand(app);
   return plugtherm::RunWithCheckedOutput("plugtherm-sim", [&] {
     CLI11_PARSE(app, argc, argv);
     return 0;

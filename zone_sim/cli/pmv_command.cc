@@ -7,7 +7,7 @@
 #include "core/util/console.h"
 #include "core/util/cli_values.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 namespace {
 
 struct PmvArgs {
@@ -37,16 +37,16 @@ int RunPmv(const PmvArgs& a) {
 void RegisterPmvCommand(CLI::App& app) {
   auto args = std::make_shared<PmvArgs>();
   CLI::App* cmd = app.add_subcommand("pmv", "ISO 7730 PMV and PPD for one set of conditions");
-  cmd->add_option("--ta", args->in.air_temp_c, "air temperature, C")->required()->check(cli::kFiniteNumber);
-  cmd->add_option("--tr", args->in.mean_radiant_temp_c, "mean radiant temperature, C")->required()->check(cli::kFiniteNumber);
-  cmd->add_option("--vr", args->in.relative_air_speed_m_s, "relative air speed, m/s")->required()->check(cli::kFiniteNumber);
-  cmd->add_option("--rh", args->in.relative_humidity_pct, "relative humidity, %")->required()->check(cli::kFiniteNumber);
-  cmd->add_option("--met", args->in.metabolic_rate_met, "metabolic rate, met")->required()->check(cli::kFiniteNumber);
-  cmd->add_option("--clo", args->in.clothing_clo, "clothing insulation, clo")->required()->check(cli::kFiniteNumber);
-  cmd->add_option("--wme", args->in.external_work_met, "external work, met (default 0)")->check(cli::kFiniteNumber);
+  cmd->add_option("--ta", args->in.air_temp_c, "air temperature, C")->required()->check(plugtherm::cli::kFiniteNumber);
+  cmd->add_option("--tr", args->in.mean_radiant_temp_c, "mean radiant temperature, C")->required()->check(plugtherm::cli::kFiniteNumber);
+  cmd->add_option("--vr", args->in.relative_air_speed_m_s, "relative air speed, m/s")->required()->check(plugtherm::cli::kFiniteNumber);
+  cmd->add_option("--rh", args->in.relative_humidity_pct, "relative humidity, %")->required()->check(plugtherm::cli::kFiniteNumber);
+  cmd->add_option("--met", args->in.metabolic_rate_met, "metabolic rate, met")->required()->check(plugtherm::cli::kFiniteNumber);
+  cmd->add_option("--clo", args->in.clothing_clo, "clothing insulation, clo")->required()->check(plugtherm::cli::kFiniteNumber);
+  cmd->add_option("--wme", args->in.external_work_met, "external work, met (default 0)")->check(plugtherm::cli::kFiniteNumber);
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->add_flag("--strict", args->strict, "refuse inputs outside the ISO 7730 ranges instead of flagging them");
   cmd->final_callback([args] { throw CLI::RuntimeError(RunPmv(*args)); });
 }
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

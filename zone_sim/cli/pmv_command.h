@@ -3,6 +3,6 @@
 
 #include <CLI/CLI.hpp>
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 void RegisterPmvCommand(CLI::App& app);
 }

@@ -15,7 +15,7 @@
 #include "zone_sim/experiment/report.h"
 #include "core/util/console.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 namespace {
 
 struct RunArgs {
@@ -109,12 +109,12 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--season", args->season, "winter (1 Jan - 31 Mar) or summer (1 Jun - 31 Aug)")
       ->check(CLI::IsMember({"winter", "summer"}));
   cmd->add_option("--controller", args->controller, "rbc:C, schedule, nfq, nfq-paper or oracle")->required();
-  cmd->add_option("--tradeoff", args->tradeoff, "0 comfort only .. 1 energy only")->check(cli::kFiniteNumber);
-  cmd->add_option("--seed", args->seed, "seed of every random choice")->check(cli::kCount);
+  cmd->add_option("--tradeoff", args->tradeoff, "0 comfort only .. 1 energy only")->check(plugtherm::cli::kFiniteNumber);
+  cmd->add_option("--seed", args->seed, "seed of every random choice")->check(plugtherm::cli::kCount);
   cmd->add_option("--zones", args->zones, "zones side by side, each with its own controller")->check(CLI::Range(1, 1024));
   cmd->add_option("--threads", args->threads,
                   "in-process zones stepped on this many threads (default: the cores); the results do not depend on it")
-      ->check(cli::kCount);
+      ->check(plugtherm::cli::kCount);
   cmd->add_option("--days", args->days, "only the first N days of the season")->check(CLI::Range(1, 92));
   cmd->add_option("--json", args->json, "KPIs as JSON")->required();
   cmd->add_option("--csv", args->csv, "every step of zone 0 as CSV");
@@ -137,4 +137,4 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->final_callback([args] { throw CLI::RuntimeError(RunRunCommand(*args)); });
 }
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

@@ -3,7 +3,7 @@
 #include "core/control/controller_config_keys.h"
 #include "zone_sim/weather/epw.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 
 void AddScenarioOptions(CLI::App& cmd, ScenarioArgs& args) {
   cmd.add_option("--building", args.building, "building TOML (zone_sim/data/buildings/)")->required();
@@ -28,4 +28,4 @@ Result<control::ControllerConfig> ScenarioInputs::Controller(control::Controller
   return control::ControllerConfigFor(variant, controller_config);
 }
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

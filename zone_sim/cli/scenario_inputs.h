@@ -8,7 +8,7 @@
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/weather/weather_series.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 
 struct ScenarioArgs {
   std::string building;
@@ -28,4 +28,4 @@ void AddScenarioOptions(CLI::App& cmd, ScenarioArgs& args);
 // Also checks that the controller file loads for the product's controller.
 Result<ScenarioInputs> LoadScenario(const ScenarioArgs& args);
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

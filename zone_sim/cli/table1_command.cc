@@ -9,7 +9,7 @@
 #include "zone_sim/experiment/table1.h"
 #include "core/util/console.h"
 
-namespace plugtherm::sim_cli {
+namespace plugtherm::sim::cli {
 namespace {
 
 struct Table1Args {
@@ -52,10 +52,10 @@ void RegisterTable1Command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("table1", "the paper's Table 1 and figures 3-5 for a building and weather");
   AddScenarioOptions(*cmd, args->scenario);
   cmd->add_option("--out", args->out, "output folder")->required();
-  cmd->add_option("--seed", args->seed, "seed of every random choice")->check(cli::kCount);
+  cmd->add_option("--seed", args->seed, "seed of every random choice")->check(plugtherm::cli::kCount);
   cmd->add_option("--days", args->days, "only the first N days of each season")->check(CLI::Range(1, 92));
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));
   cmd->final_callback([args] { throw CLI::RuntimeError(RunTable1Command(*args)); });
 }
 
-}  // namespace plugtherm::sim_cli
+}  // namespace plugtherm::sim::cli

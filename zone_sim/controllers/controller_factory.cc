@@ -7,7 +7,7 @@
 #include "zone_sim/controllers/oracle_controller.h"
 #include "zone_sim/controllers/rule_based.h"
 
-namespace plugtherm::controllers {
+namespace plugtherm::sim::controllers {
 
 Result<ControllerSpec> ParseControllerSpec(const std::string& text) {
   ControllerSpec s;
@@ -48,4 +48,4 @@ Result<std::unique_ptr<ZoneController>> MakeController(const ControllerSpec& spe
   return Status::Internal("controller kind");
 }
 
-}  // namespace plugtherm::controllers
+}  // namespace plugtherm::sim::controllers

@@ -9,7 +9,7 @@
 #include "core/control/controller_config.h"
 #include "zone_sim/controllers/zone_controller.h"
 
-namespace plugtherm::controllers {
+namespace plugtherm::sim::controllers {
 
 struct ControllerSpec {
   enum class Kind { kFixed, kSchedule, kNfq, kOracle } kind = Kind::kFixed;
@@ -26,4 +26,4 @@ Result<ControllerSpec> ParseControllerSpec(const std::string& text);
 Result<std::unique_ptr<ZoneController>> MakeController(const ControllerSpec& spec, const control::ControllerConfig& config,
                                                        const std::string& zone_id, const std::string& book_path);
 
-}  // namespace plugtherm::controllers
+}  // namespace plugtherm::sim::controllers

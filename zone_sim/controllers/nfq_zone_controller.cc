@@ -1,6 +1,6 @@
 #include "zone_sim/controllers/nfq_zone_controller.h"
 
-namespace plugtherm::controllers {
+namespace plugtherm::sim::controllers {
 
 Result<std::unique_ptr<NfqZoneController>> NfqZoneController::Create(const control::ControllerConfig& config,
                                                                      const std::string& zone_id,
@@ -32,4 +32,4 @@ ControllerStats NfqZoneController::stats() const {
   return {s.retrains, s.terminal_events, s.MeanSquaredTd()};
 }
 
-}  // namespace plugtherm::controllers
+}  // namespace plugtherm::sim::controllers

@@ -8,7 +8,7 @@
 #include "core/storage/transitions_book.h"
 #include "zone_sim/controllers/zone_controller.h"
 
-namespace plugtherm::controllers {
+namespace plugtherm::sim::controllers {
 
 class NfqZoneController final : public ZoneController {
  public:
@@ -26,4 +26,4 @@ class NfqZoneController final : public ZoneController {
   std::unique_ptr<control::DecisionCycle> cycle_;
 };
 
-}  // namespace plugtherm::controllers
+}  // namespace plugtherm::sim::controllers

@@ -6,7 +6,7 @@
 #include "core/util/clock.h"
 #include "zone_sim/controllers/rule_based.h"
 
-namespace plugtherm::controllers {
+namespace plugtherm::sim::controllers {
 namespace {
 
 int MonthOf(int64_t seconds_of_year) { return ToCivil(FromCivil(2021, 1, 1) + seconds_of_year).month; }
@@ -91,4 +91,4 @@ ControllerCommand OracleController::Decide(const StepContext& ctx) {
   return {zone::HvacCommand::Setpoint(setpoint_c_), setpoint_c_, control::SetpointSource::kPolicy, NAN, 0};
 }
 
-}  // namespace plugtherm::controllers
+}  // namespace plugtherm::sim::controllers

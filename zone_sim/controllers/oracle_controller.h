@@ -15,7 +15,7 @@
 #include "core/control/cost_model.h"
 #include "zone_sim/controllers/zone_controller.h"
 
-namespace plugtherm::controllers {
+namespace plugtherm::sim::controllers {
 
 class OracleController final : public ZoneController {
  public:
@@ -46,4 +46,4 @@ class OracleController final : public ZoneController {
   bool seeded_ = false;
 };
 
-}  // namespace plugtherm::controllers
+}  // namespace plugtherm::sim::controllers

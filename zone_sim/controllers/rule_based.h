@@ -6,7 +6,7 @@
 
 #include "zone_sim/controllers/zone_controller.h"
 
-namespace plugtherm::controllers {
+namespace plugtherm::sim::controllers {
 
 // The scheduled thermostat's band (heat below, cool above, C), which also runs the oracle's
 // look-ahead that seeds its cost scalers.
@@ -38,4 +38,4 @@ class ScheduleController final : public ZoneController {
   double heat_c_, cool_c_;
 };
 
-}  // namespace plugtherm::controllers
+}  // namespace plugtherm::sim::controllers

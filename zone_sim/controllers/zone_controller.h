@@ -11,7 +11,7 @@
 #include "zone_sim/zone/drivers.h"
 #include "zone_sim/zone/zone.h"
 
-namespace plugtherm::controllers {
+namespace plugtherm::sim::controllers {
 
 struct StepContext {
   int64_t step = 0;             // index into drivers
@@ -52,4 +52,4 @@ class ZoneController {
   ControllerCommand pending_;
 };
 
-}  // namespace plugtherm::controllers
+}  // namespace plugtherm::sim::controllers

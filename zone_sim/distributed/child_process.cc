@@ -16,7 +16,7 @@
 
 extern char** environ;
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 namespace {
 
 std::string DescribeExit(int wait_status) {
@@ -130,4 +130,4 @@ void ChildProcess::Stop() {
   pid_ = -1;
 }
 
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

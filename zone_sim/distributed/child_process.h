@@ -15,7 +15,7 @@
 
 #include "core/util/status.h"
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 
 struct RestartPolicy {
   int max_same_failures = 3;
@@ -65,4 +65,4 @@ class ChildProcess {
   Status failure_;
 };
 
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

@@ -6,7 +6,7 @@
 #include <thread>
 #include <unistd.h>
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 namespace {
 
 // Supervises `child` until it is given up or `limit` passes; the last Supervise status.
@@ -73,4 +73,4 @@ TEST(ChildProcess, RestartWaitsItsBackoff) {
 }
 
 }  // namespace
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

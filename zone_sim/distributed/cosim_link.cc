@@ -17,7 +17,7 @@
 #include "core/dds/mqtt_house_json.h"
 #include "core/dds/conversions.h"
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -314,4 +314,4 @@ std::optional<msg::AgentStatus> CosimLink::AwaitStatus(const std::string& zone_i
   return std::nullopt;
 }
 
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

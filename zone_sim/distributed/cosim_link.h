@@ -16,7 +16,7 @@
 #include "edge_agent/mqtt/mqtt_client.h"
 #include "zone_sim/distributed/child_process.h"
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 
 struct CosimOptions {
   int domain_id = -1;           // -1: derived from the process id
@@ -109,4 +109,4 @@ class CosimLink {
   int refused_ = 0;
 };
 
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

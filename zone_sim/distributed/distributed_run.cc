@@ -4,7 +4,7 @@
 
 #include "zone_sim/distributed/remote_zone_controller.h"
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 namespace {
 
 class RemoteHost final : public experiment::ControllerHost {
@@ -48,4 +48,4 @@ Result<experiment::RunResult> RunDistributedSeason(const experiment::RunOptions&
   return r;
 }
 
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

@@ -7,11 +7,11 @@
 #include "zone_sim/distributed/cosim_link.h"
 #include "zone_sim/experiment/season_run.h"
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 
 // Only the learning controller (nfq, nfq-paper) runs this way. Every option is checked before a
 // process starts. The result also holds the set-point misses and the restarts, and its
 // wall_seconds include starting the processes.
 Result<experiment::RunResult> RunDistributedSeason(const experiment::RunOptions& options, const CosimOptions& cosim);
 
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

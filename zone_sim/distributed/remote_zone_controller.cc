@@ -4,7 +4,7 @@
 
 #include "core/dds/conversions.h"
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 
 controllers::ControllerCommand RemoteZoneController::Decide(const controllers::StepContext& ctx) {
   Submit(ctx);
@@ -41,4 +41,4 @@ controllers::ControllerStats RemoteZoneController::stats() const {
   return {s->retrains(), s->terminal_events(), msatd};
 }
 
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

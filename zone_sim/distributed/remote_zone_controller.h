@@ -4,7 +4,7 @@
 #include "zone_sim/controllers/zone_controller.h"
 #include "zone_sim/distributed/cosim_link.h"
 
-namespace plugtherm::distributed {
+namespace plugtherm::sim::distributed {
 
 class RemoteZoneController final : public controllers::ZoneController {
  public:
@@ -22,4 +22,4 @@ class RemoteZoneController final : public controllers::ZoneController {
   ControllerCommand last_;
 };
 
-}  // namespace plugtherm::distributed
+}  // namespace plugtherm::sim::distributed

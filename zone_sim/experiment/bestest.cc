@@ -6,7 +6,7 @@
 #include "zone_sim/zone/drivers.h"
 #include "zone_sim/zone/zone.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 BestestResult RunBestest(const building::BuildingSpec& spec, const weather::WeatherSeries& weather, bool free_float,
                          int dt_s) {
@@ -46,4 +46,4 @@ BestestResult RunBestest(const building::BuildingSpec& spec, const weather::Weat
   return r;
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

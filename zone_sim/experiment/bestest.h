@@ -6,7 +6,7 @@
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/weather/weather_series.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 struct BestestResult {
   bool free_float = false;
@@ -19,4 +19,4 @@ struct BestestResult {
 BestestResult RunBestest(const building::BuildingSpec& spec, const weather::WeatherSeries& weather, bool free_float,
                          int dt_s = 600);
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -8,7 +8,7 @@
 
 #include "zone_sim/weather/epw.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 namespace {
 
 const std::string kData = PLUGTHERM_TEST_DATA_DIR;
@@ -63,4 +63,4 @@ TEST_F(Bestest, MassDampsTheFreeFloatSwing) {
 }
 
 }  // namespace
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

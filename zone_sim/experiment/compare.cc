@@ -8,7 +8,7 @@
 
 #include "zone_sim/experiment/parallel.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 namespace {
 
 constexpr double kFixedFrom = 20, kFixedTo = 27;
@@ -218,4 +218,4 @@ Result<CompareResult> RunCompare(const CompareOptions& o) {
   return result;
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

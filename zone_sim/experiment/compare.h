@@ -14,7 +14,7 @@
 #include "zone_sim/experiment/objective.h"
 #include "zone_sim/experiment/season_run.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 struct CompareOptions {
   const building::BuildingSpec* building = nullptr;
@@ -62,4 +62,4 @@ struct CompareResult {
 
 Result<CompareResult> RunCompare(const CompareOptions& options);
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 namespace {
 
 // JSON never holds NaN or inf: a missing value is null.
@@ -70,4 +70,4 @@ std::string CompareToMarkdown(const CompareResult& r) {
   return out;
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

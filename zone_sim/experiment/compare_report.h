@@ -6,9 +6,9 @@
 
 #include "zone_sim/experiment/compare.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 nlohmann::json CompareToJson(const CompareResult& r);
 std::string CompareToMarkdown(const CompareResult& r);
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 Window FirstDays(const RunResult& r, int days) {
   Window w;
@@ -48,4 +48,4 @@ SetpointMoves CountMoves(const RunResult& r) {
   return {static_cast<double>(changes) / n, static_cast<double>(reversals) / n};
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -10,7 +10,7 @@
 
 #include "zone_sim/experiment/season_run.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 inline constexpr double kAdmissibleShareOver075 = 0.05;  // |PMV| > 0.75 on at most 5 % of occupied steps
 
@@ -37,4 +37,4 @@ struct SetpointMoves {
 // Of zone 0's recorded trajectory, per day with occupied steps; a day's first step does not count.
 SetpointMoves CountMoves(const RunResult& r);
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

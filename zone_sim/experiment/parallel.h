@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 inline void ParallelFor(size_t n, int threads, const std::function<void(size_t)>& fn) {
   std::atomic<size_t> next{0};
@@ -21,4 +21,4 @@ inline void ParallelFor(size_t n, int threads, const std::function<void(size_t)>
   for (auto& t : pool) t.join();
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <fstream>
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 nlohmann::json ToJson(const Kpis& k) {
   return {{"energy_kwh", k.energy_kwh},
@@ -86,4 +86,4 @@ Status WriteTrajectoryCsv(const std::string& path, const RunResult& r) {
   return WriteText(path, text);
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -6,7 +6,7 @@
 
 #include "zone_sim/experiment/season_run.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 nlohmann::json ToJson(const Kpis& k);
 // The run's KPIs at top level, plus what produced them and the per-zone KPIs.
@@ -19,4 +19,4 @@ Status CheckFinite(const nlohmann::json& j);
 // CheckFinite, then j.dump(2) and a newline to `path`.
 Status WriteJson(const std::string& path, const nlohmann::json& j);
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

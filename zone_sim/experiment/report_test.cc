@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 namespace {
 
 TEST(Report, JsonNeverHoldsNaNOrInf) {
@@ -23,4 +23,4 @@ TEST(Report, JsonNeverHoldsNaNOrInf) {
 }
 
 }  // namespace
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 namespace {
 
 // One step of the zones [first, last): all decide, then all advance. The first error, else Ok.
@@ -58,4 +58,4 @@ Status RunSteps(const LoopRange& r, SteppedZones& zones) {
   return first->status;
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

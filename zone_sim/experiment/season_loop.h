@@ -19,7 +19,7 @@
 
 #include "core/util/status.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 // The zones as the loop drives them. Called for different zones from different threads at once.
 class SteppedZones {
@@ -41,4 +41,4 @@ struct LoopRange {
 // else Ok.
 Status RunSteps(const LoopRange& range, SteppedZones& zones);
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -10,7 +10,7 @@
 #include "zone_sim/zone/drivers.h"
 #include "zone_sim/zone/zone.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 namespace {
 
 constexpr int kStepSeconds = 600;
@@ -325,4 +325,4 @@ Result<RunResult> RunSeason(const RunOptions& o, ControllerHost* host) {
   return result;
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -16,7 +16,7 @@
 #include "zone_sim/controllers/controller_factory.h"
 #include "zone_sim/weather/weather_series.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 enum class Season { kWinter, kSummer };
 Result<Season> ParseSeason(const std::string& text);
@@ -104,4 +104,4 @@ class ControllerHost {
 
 Result<RunResult> RunSeason(const RunOptions& options, ControllerHost* host = nullptr);
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -6,7 +6,7 @@
 
 #include "zone_sim/weather/epw.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 namespace {
 
 const std::string kData = PLUGTHERM_TEST_DATA_DIR;
@@ -196,4 +196,4 @@ TEST(SeasonRun, RefusesInvalidControllerSettingsForEveryController) {
 }
 
 }  // namespace
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -13,7 +13,7 @@
 #include "zone_sim/experiment/report.h"
 #include "zone_sim/experiment/season_run.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 namespace {
 
 constexpr double kTradeoffs[] = {0.0, 0.5, 1.0};
@@ -373,4 +373,4 @@ Result<Table1Summary> RunTable1(const Table1Options& o) {
   return summary;
 }
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -12,7 +12,7 @@
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/weather/weather_series.h"
 
-namespace plugtherm::experiment {
+namespace plugtherm::sim::experiment {
 
 struct Table1Options {
   const building::BuildingSpec* building = nullptr;
@@ -35,4 +35,4 @@ struct Table1Summary {
 
 Result<Table1Summary> RunTable1(const Table1Options& options);
 
-}  // namespace plugtherm::experiment
+}  // namespace plugtherm::sim::experiment

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace plugtherm::solar {
+namespace plugtherm::sim::solar {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -56,4 +56,4 @@ SurfaceIrradiance IrradianceOn(const Surface& surface, const SunPosition& sun, d
   return r;
 }
 
-}  // namespace plugtherm::solar
+}  // namespace plugtherm::sim::solar

@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-namespace plugtherm::solar {
+namespace plugtherm::sim::solar {
 
 struct SunPosition {
   double cos_zenith;    // <= 0 when the sun is below the horizon
@@ -37,4 +37,4 @@ struct SurfaceIrradiance {
 SurfaceIrradiance IrradianceOn(const Surface& surface, const SunPosition& sun, double ghi_w_m2, double dni_w_m2,
                                double dhi_w_m2, double ground_reflectance);
 
-}  // namespace plugtherm::solar
+}  // namespace plugtherm::sim::solar

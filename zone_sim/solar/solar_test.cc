@@ -3,7 +3,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 
-namespace plugtherm::solar {
+namespace plugtherm::sim::solar {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -57,4 +57,4 @@ TEST(Irradiance, NorthWallSeesNoBeamAtWinterNoon) {
 }
 
 }  // namespace
-}  // namespace plugtherm::solar
+}  // namespace plugtherm::sim::solar

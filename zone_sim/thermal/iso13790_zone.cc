@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace plugtherm::thermal {
+namespace plugtherm::sim::thermal {
 
 Iso13790Result Iso13790Zone::Solve(const Iso13790Inputs& in, double hvac_w, double dt_s) const {
   const Iso13790Params& p = p_;
@@ -59,4 +59,4 @@ Iso13790Result Iso13790Zone::Step(const Iso13790Inputs& in, double dt_s) {
   return r;
 }
 
-}  // namespace plugtherm::thermal
+}  // namespace plugtherm::sim::thermal

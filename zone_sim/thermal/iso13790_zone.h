@@ -4,7 +4,7 @@
 // capacity. Here the step length is a parameter (the standard uses 1 h; we use 10 min).
 #pragma once
 
-namespace plugtherm::thermal {
+namespace plugtherm::sim::thermal {
 
 struct Iso13790Params {
   double floor_area_m2 = 0;
@@ -49,4 +49,4 @@ class Iso13790Zone {
   double mass_c_;
 };
 
-}  // namespace plugtherm::thermal
+}  // namespace plugtherm::sim::thermal

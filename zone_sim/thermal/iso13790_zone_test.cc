@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace plugtherm::thermal {
+namespace plugtherm::sim::thermal {
 namespace {
 
 Iso13790Params Params() {
@@ -80,4 +80,4 @@ TEST(Iso13790, CoolingHoldsTheUpperSetpoint) {
 }
 
 }  // namespace
-}  // namespace plugtherm::thermal
+}  // namespace plugtherm::sim::thermal

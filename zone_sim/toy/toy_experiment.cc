@@ -7,7 +7,7 @@
 #include "core/util/clock.h"
 #include "zone_sim/experiment/season_loop.h"
 
-namespace plugtherm::toy {
+namespace plugtherm::sim::toy {
 namespace {
 
 const LocalSeconds kStart = FromCivil(2021, 1, 4);
@@ -106,4 +106,4 @@ Result<ToyKpis> RunToyExperiment(const ToyRunOptions& o) {
   return run.Kpis();
 }
 
-}  // namespace plugtherm::toy
+}  // namespace plugtherm::sim::toy

@@ -9,7 +9,7 @@
 #include "core/control/controller_config.h"
 #include "zone_sim/toy/toy_zone.h"
 
-namespace plugtherm::toy {
+namespace plugtherm::sim::toy {
 
 struct ToyRunOptions {
   int days = 28;
@@ -39,4 +39,4 @@ struct ToyKpis {
 // a run that did not happen has no KPIs.
 Result<ToyKpis> RunToyExperiment(const ToyRunOptions& options);
 
-}  // namespace plugtherm::toy
+}  // namespace plugtherm::sim::toy

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace plugtherm::toy {
+namespace plugtherm::sim::toy {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -61,4 +61,4 @@ ToyStepResult ToyZone::Step(int64_t t_s, int dt_s, bool hvac_on, double setpoint
   return {air_c_, indoor_rh_pct(occupied, t_s + dt_s), electricity_j / 3.6e6};
 }
 
-}  // namespace plugtherm::toy
+}  // namespace plugtherm::sim::toy

@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-namespace plugtherm::toy {
+namespace plugtherm::sim::toy {
 
 struct ToyWeather {
   double mean_c = 8.0;        // daily mean outdoor temperature
@@ -62,4 +62,4 @@ class ToyZone {
 double HeatingCop(double outdoor_c);
 double CoolingCop(double outdoor_c);
 
-}  // namespace plugtherm::toy
+}  // namespace plugtherm::sim::toy

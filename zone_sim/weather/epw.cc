@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <fstream>
 
-namespace plugtherm::weather {
+namespace plugtherm::sim::weather {
 namespace {
 
 constexpr int kHeaderLines = 8;
@@ -154,4 +154,4 @@ Result<EpwFile> ReadEpw(const std::string& path) {
   return ParseEpw(in, path);
 }
 
-}  // namespace plugtherm::weather
+}  // namespace plugtherm::sim::weather

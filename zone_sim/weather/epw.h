@@ -12,7 +12,7 @@
 
 #include "core/util/status.h"
 
-namespace plugtherm::weather {
+namespace plugtherm::sim::weather {
 
 struct EpwLocation {
   std::string city;
@@ -47,4 +47,4 @@ Result<EpwFile> ReadEpw(const std::string& path);
 // `name` is used in error messages.
 Result<EpwFile> ParseEpw(std::istream& in, const std::string& name);
 
-}  // namespace plugtherm::weather
+}  // namespace plugtherm::sim::weather

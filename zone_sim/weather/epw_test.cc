@@ -6,7 +6,7 @@
 
 #include "zone_sim/weather/weather_series.h"
 
-namespace plugtherm::weather {
+namespace plugtherm::sim::weather {
 namespace {
 
 const std::string kAthens = std::string(PLUGTHERM_TEST_DATA_DIR) + "/weather/GRC_Athens.167160_IWEC.epw";
@@ -121,4 +121,4 @@ TEST(WeatherSeries, InterpolatesStatesAndHoldsRadiation) {
 }
 
 }  // namespace
-}  // namespace plugtherm::weather
+}  // namespace plugtherm::sim::weather

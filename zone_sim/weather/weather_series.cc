@@ -1,6 +1,6 @@
 #include "zone_sim/weather/weather_series.h"
 
-namespace plugtherm::weather {
+namespace plugtherm::sim::weather {
 
 WeatherSample WeatherSeries::At(int64_t t) const {
   t %= kSecondsPerYear;
@@ -27,4 +27,4 @@ WeatherSample WeatherSeries::At(int64_t t) const {
   return s;
 }
 
-}  // namespace plugtherm::weather
+}  // namespace plugtherm::sim::weather

@@ -10,7 +10,7 @@
 
 #include "zone_sim/weather/epw.h"
 
-namespace plugtherm::weather {
+namespace plugtherm::sim::weather {
 
 inline constexpr int64_t kSecondsPerYear = 365LL * 86400;
 
@@ -32,4 +32,4 @@ class WeatherSeries {
   EpwFile epw_;
 };
 
-}  // namespace plugtherm::weather
+}  // namespace plugtherm::sim::weather

@@ -5,7 +5,7 @@
 #include "zone_sim/solar/solar.h"
 #include "zone_sim/zone/psychrometrics.h"
 
-namespace plugtherm::zone {
+namespace plugtherm::sim::zone {
 namespace {
 
 constexpr double kStefanBoltzmann = 5.670374e-8;
@@ -62,4 +62,4 @@ Drivers BuildDrivers(const building::BuildingSpec& spec, const weather::WeatherS
   return d;
 }
 
-}  // namespace plugtherm::zone
+}  // namespace plugtherm::sim::zone

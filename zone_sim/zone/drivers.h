@@ -10,7 +10,7 @@
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/weather/weather_series.h"
 
-namespace plugtherm::zone {
+namespace plugtherm::sim::zone {
 
 struct DriverStep {
   int64_t seconds_of_year;   // start of the step
@@ -31,4 +31,4 @@ struct Drivers {
 Drivers BuildDrivers(const building::BuildingSpec& spec, const weather::WeatherSeries& weather, int64_t start_s,
                      int64_t n_steps, int dt_s);
 
-}  // namespace plugtherm::zone
+}  // namespace plugtherm::sim::zone

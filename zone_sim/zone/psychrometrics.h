@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace plugtherm::zone {
+namespace plugtherm::sim::zone {
 
 // Saturation water-vapour pressure over water, Pa (Magnus form, Alduchov and Eskridge 1996).
 inline double SaturationPressurePa(double t_c) { return 610.94 * std::exp(17.625 * t_c / (t_c + 243.04)); }
@@ -25,4 +25,4 @@ inline double HumidityRatioAtRh(double rh_pct, double t_c, double pressure_pa) {
 
 inline constexpr double kLatentHeatJPerKg = 2.45e6;
 
-}  // namespace plugtherm::zone
+}  // namespace plugtherm::sim::zone

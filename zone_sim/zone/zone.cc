@@ -5,7 +5,7 @@
 
 #include "zone_sim/zone/psychrometrics.h"
 
-namespace plugtherm::zone {
+namespace plugtherm::sim::zone {
 
 Zone::Zone(const building::BuildingSpec& spec, double initial_c)
     : spec_(&spec),
@@ -67,4 +67,4 @@ void Zone::StepMoisture(const DriverStep& d, int dt_s, int people, bool cooling,
   r.relative_humidity_pct = rh_pct_;
 }
 
-}  // namespace plugtherm::zone
+}  // namespace plugtherm::sim::zone

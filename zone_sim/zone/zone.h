@@ -9,7 +9,7 @@
 #include "zone_sim/thermal/iso13790_zone.h"
 #include "zone_sim/zone/drivers.h"
 
-namespace plugtherm::zone {
+namespace plugtherm::sim::zone {
 
 // Heat below heating_setpoint_c, cool above cooling_setpoint_c. Equal values: condition to
 // exactly that set-point; Off(): free float.
@@ -58,4 +58,4 @@ class Zone {
   HvacMode mode_ = HvacMode::kAuto;
 };
 
-}  // namespace plugtherm::zone
+}  // namespace plugtherm::sim::zone

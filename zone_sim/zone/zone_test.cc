@@ -4,7 +4,7 @@
 
 #include "zone_sim/zone/psychrometrics.h"
 
-namespace plugtherm::zone {
+namespace plugtherm::sim::zone {
 namespace {
 
 building::BuildingSpec Office() {
@@ -66,4 +66,4 @@ TEST(Zone, ElectricityIsHeatOverCop) {
 }
 
 }  // namespace
-}  // namespace plugtherm::zone
+}  // namespace plugtherm::sim::zone
