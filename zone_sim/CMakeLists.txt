@@ -17,6 +17,7 @@ add_library(plugtherm_sim STATIC
   experiment/season_run.cc
   experiment/report.cc
   experiment/table1.cc
+  experiment/table1_report.cc
   experiment/objective.cc
   experiment/compare.cc
   experiment/compare_report.cc
@@ -46,6 +47,7 @@ add_executable(plugtherm-sim
   cli/scenario_inputs.cc
   cli/run_command.cc
   cli/table1_command.cc
+  cli/gnuplot.cc
   cli/compare_command.cc
 )
 target_compile_definitions(plugtherm-sim PRIVATE PLUGTHERM_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

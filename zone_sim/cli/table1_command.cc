@@ -1,12 +1,17 @@
 #include "zone_sim/cli/table1_command.h"
 
+#include <chrono>
+#include <filesystem>
 #include <fmt/format.h>
 #include <memory>
 
 #include "core/util/cli_values.h"
 #include "zone_sim/cli/data_paths.h"
+#include "zone_sim/cli/gnuplot.h"
 #include "zone_sim/cli/scenario_inputs.h"
+#include "zone_sim/experiment/report.h"
 #include "zone_sim/experiment/table1.h"
+#include "zone_sim/experiment/table1_report.h"
 #include "core/util/console.h"
 
 namespace plugtherm::sim::cli {
@@ -20,28 +25,58 @@ struct Table1Args {
   int threads = 2;
 };
 
-int RunTable1Command(const Table1Args& a) {
-  auto inputs = LoadScenario(a.scenario);
-  if (!inputs.ok()) return Fail(inputs.status());
+// The gnuplot script beside the figure data, then gnuplot on it; the PNGs drawn, none on failure.
+std::vector<std::string> RenderPlots(const std::string& dir) {
+  const std::string script(experiment::Table1GnuplotScript());
+  if (!experiment::WriteText(dir + "/" + experiment::kTable1GnuplotFile, script).ok()) return {};
+  if (!RunGnuplot(dir, experiment::kTable1GnuplotFile)) return {};
+  std::vector<std::string> plots;
+  for (const std::string& name : experiment::Table1PlotFiles()) plots.push_back(dir + "/" + name);
+  return plots;
+}
+
+Result<experiment::Table1Options> MakeOptions(const Table1Args& a, const ScenarioInputs& inputs) {
   experiment::Table1Options o;
-  o.building = &inputs->building;
-  o.weather = &inputs->weather;
-  o.out_dir = a.out;
+  o.building = &inputs.building;
+  o.weather = &inputs.weather;
   o.seed = a.seed;
-  auto paper = inputs->Controller(control::ControllerVariant::kNfqPaper);
-  if (!paper.ok()) return Fail(paper.status());
+  auto paper = inputs.Controller(control::ControllerVariant::kNfqPaper);
+  if (!paper.ok()) return paper.status();
   o.paper = *paper;
-  auto nfq = inputs->Controller(control::ControllerVariant::kNfq);
-  if (!nfq.ok()) return Fail(nfq.status());
+  auto nfq = inputs.Controller(control::ControllerVariant::kNfq);
+  if (!nfq.ok()) return nfq.status();
   o.nfq = *nfq;
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { PrintErr("{}\n", line); };
-  auto r = experiment::RunTable1(o);
-  if (!r.ok()) return Fail(r.status());
-  fmt::print("table1: wrote {} and {} ({} plots) in {:.0f} s\n", r->markdown_path, r->json_path, r->plots.size(),
-             r->wall_seconds);
-  if (r->plots.empty()) PrintErr("table1: gnuplot not found or failed; figure data and figures.gp are in {}\n", a.out);
+  return o;
+}
+
+Status CreateOutDir(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Status::IoError(fmt::format("cannot create {}: {}", dir, ec.message()));
+  return Status::Ok();
+}
+
+int RunTable1Command(const Table1Args& a) {
+  auto inputs = LoadScenario(a.scenario);
+  if (!inputs.ok()) return Fail(inputs.status());
+  auto o = MakeOptions(a, *inputs);
+  if (!o.ok()) return Fail(o.status());
+  const auto start = std::chrono::steady_clock::now();  // the experiment and its report, as the text quotes
+  if (Status s = CreateOutDir(a.out); !s.ok()) return Fail(s);
+  auto runs = experiment::RunTable1(*o);
+  if (!runs.ok()) return Fail(runs.status());
+  if (Status s = experiment::WriteTable1FigureData(a.out, *runs, experiment::Table1StepsPerDay(*o)); !s.ok()) return Fail(s);
+  const std::vector<std::string> plots = RenderPlots(a.out);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string json_path = a.out + "/" + experiment::kTable1JsonFile;
+  const std::string md_path = a.out + "/" + experiment::kTable1MarkdownFile;
+  if (Status s = experiment::WriteJson(json_path, experiment::Table1ToJson(*o, *runs)); !s.ok()) return Fail(s);
+  if (Status s = experiment::WriteText(md_path, experiment::Table1ToMarkdown(*o, *runs, wall_s)); !s.ok()) return Fail(s);
+  fmt::print("table1: wrote {} and {} ({} plots) in {:.0f} s\n", md_path, json_path, plots.size(), wall_s);
+  if (plots.empty()) PrintErr("table1: gnuplot not found or failed; figure data and figures.gp are in {}\n", a.out);
   return 0;
 }
 
