@@ -59,11 +59,13 @@ Result<std::unique_ptr<HomeLink>> HomeLink::Create(const AgentConfig& config, Lo
     auto client = mqtt::Client::Start(o);
     if (!client.ok()) return client.status();
     link->client_ = std::move(client).value();
-    for (const std::string& t : link->readings_.Topics()) link->client_->Subscribe(t);
-    if (!h.zone_state_topic.empty()) link->client_->Subscribe(h.zone_state_topic);
+    // The client remembers every topic and subscribes again on each connect, so a failed
+    // subscribe now is retried there rather than failing the agent.
+    for (const std::string& t : link->readings_.Topics()) (void)link->client_->Subscribe(t);
+    if (!h.zone_state_topic.empty()) (void)link->client_->Subscribe(h.zone_state_topic);
     if (h.home_assistant)
       for (const std::string* t : {&link->topics_.mode_set, &link->topics_.target_set, &link->topics_.preset_set})
-        link->client_->Subscribe(*t);
+        (void)link->client_->Subscribe(*t);
     if (!h.setpoint_topic.empty()) link->sinks_.push_back(MakeMqttSink(link->client_.get(), h.setpoint_topic, h.setpoint_payload, h.setpoint_retain));
   }
   if (!h.exec_command.empty()) link->sinks_.push_back(MakeExecSink(h.exec_command));

@@ -208,8 +208,9 @@ void CosimLink::SendState(const msg::ZoneState& state) {
     states_->Write(state);
     return;
   }
-  // Not connected yet, or lost: the resend in AwaitSetpoint says it again.
-  mqtt_->Publish(dds::MqttStateTopic(state.zone_id()), dds::ZoneStateToJson(state), false);
+  // Not connected yet, or lost: the resend in AwaitSetpoint says it again, so a failure here is
+  // deliberately not an error.
+  (void)mqtt_->Publish(dds::MqttStateTopic(state.zone_id()), dds::ZoneStateToJson(state), false);
 }
 
 Status CosimLink::PublishState(const msg::ZoneState& state) {
