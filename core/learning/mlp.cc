@@ -1,5 +1,6 @@
 #include "core/learning/mlp.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace plugtherm::learning {
@@ -77,33 +78,123 @@ void Mlp::ForwardOne(const float* input, float* output) const {
   }
 }
 
-const Eigen::MatrixXf& Mlp::ForwardTrain(const Eigen::MatrixXf& inputs, Workspace& ws) const {
-  ws.activations.resize(layers_.size() + 1);
-  ws.activations[0] = inputs;
-  for (size_t i = 0; i < layers_.size(); ++i) {
-    Eigen::MatrixXf& z = ws.activations[i + 1];
-    z.noalias() = Weights(layers_[i]) * ws.activations[i];
-    z.colwise() += Bias(layers_[i]);
-    if (i + 1 < layers_.size()) z = z.array().tanh();
+namespace {
+
+// Samples a block carries through the network: 32 keep a 10-wide layer's activations in a few
+// hundred floats, and a multiple of kLanes.
+constexpr int kBlock = 32;
+// Partial sums per gradient entry: block contributions are summed lane by lane, which the
+// compiler vectorises without reassociating (one vector register on SSE or NEON at 4 or 8).
+constexpr int kLanes = 8;
+static_assert(kBlock % kLanes == 0);
+
+// Layer `l` of a block: rows are units, each row holds the block's kBlock samples.
+struct BlockLayout {
+  std::vector<size_t> offset;  // of layer l's first row, in floats
+  size_t floats = 0;
+  explicit BlockLayout(const std::vector<int>& widths) {
+    for (int w : widths) {
+      offset.push_back(floats);
+      floats += static_cast<size_t>(w) * kBlock;
+    }
   }
-  return ws.activations.back();
+};
+
+// out(r, :) = b[r] + sum_k W(r, k) in(k, :), W column-major (fan_out x fan_in).
+void AffineBlock(const float* w, const float* b, int fan_in, int fan_out, const float* in, float* out) {
+  for (int r = 0; r < fan_out; ++r) {
+    float z[kBlock];
+    for (int j = 0; j < kBlock; ++j) z[j] = b[r];
+    for (int k = 0; k < fan_in; ++k) {
+      const float wk = w[static_cast<ptrdiff_t>(k) * fan_out + r];
+      const float* a = in + static_cast<ptrdiff_t>(k) * kBlock;
+      for (int j = 0; j < kBlock; ++j) z[j] += wk * a[j];
+    }
+    std::copy(z, z + kBlock, out + static_cast<ptrdiff_t>(r) * kBlock);
+  }
 }
 
-void Mlp::Backward(const Eigen::MatrixXf& output_gradient, Workspace& ws, Eigen::VectorXf& grad) const {
+// sums[q] += sum over j = q mod kLanes of x[j] * y[j]. The blocks do not overlap (restrict), so
+// the sums stay in registers.
+void AccumulateProducts(const float* __restrict x, const float* __restrict y, float* __restrict sums) {
+  for (int j = 0; j < kBlock; j += kLanes)
+    for (int q = 0; q < kLanes; ++q) sums[q] += x[j + q] * y[j + q];
+}
+void AccumulateValues(const float* __restrict x, float* __restrict sums) {
+  for (int j = 0; j < kBlock; j += kLanes)
+    for (int q = 0; q < kLanes; ++q) sums[q] += x[j + q];
+}
+
+// below(k, :) = (sum_r W(r, k) delta(r, :)) * (1 - a(k, :)^2): back through W and the tanh whose
+// output a is.
+void BackBlock(const float* w, int fan_in, int fan_out, const float* delta, const float* a, float* below) {
+  for (int k = 0; k < fan_in; ++k) {
+    float s[kBlock] = {};
+    for (int r = 0; r < fan_out; ++r) {
+      const float wk = w[static_cast<ptrdiff_t>(k) * fan_out + r];
+      const float* d = delta + static_cast<ptrdiff_t>(r) * kBlock;
+      for (int j = 0; j < kBlock; ++j) s[j] += wk * d[j];
+    }
+    const float* ak = a + static_cast<ptrdiff_t>(k) * kBlock;
+    for (int j = 0; j < kBlock; ++j) below[static_cast<ptrdiff_t>(k) * kBlock + j] = s[j] * (1.0f - ak[j] * ak[j]);
+  }
+}
+
+}  // namespace
+
+void Mlp::SquaredErrorGradient(const Eigen::MatrixXf& inputs, const Eigen::MatrixXf& targets,
+                               const Eigen::MatrixXf& mask, float scale, Workspace& ws,
+                               Eigen::VectorXf& grad) const {
+  const BlockLayout layout(shape_.Widths());
+  ws.activations.assign(layout.floats, 0.0f);
+  ws.deltas.assign(layout.floats, 0.0f);
+  ws.partial_sums.assign(static_cast<size_t>(params_.size()) * kLanes, 0.0f);
+  const float* p = params_.data();
+  float* sums = ws.partial_sums.data();
+  const size_t last = layers_.size();
+  const Eigen::Index n = inputs.cols();
+  for (Eigen::Index b0 = 0; b0 < n; b0 += kBlock) {
+    const int nb = static_cast<int>(std::min<Eigen::Index>(kBlock, n - b0));
+    float* act = ws.activations.data();
+    float* del = ws.deltas.data();
+    // Columns past the batch's end stay zero in the input and in the output delta, so they
+    // contribute nothing.
+    for (int k = 0; k < shape_.inputs; ++k)
+      for (int j = 0; j < kBlock; ++j) act[static_cast<size_t>(k) * kBlock + j] = j < nb ? inputs(k, b0 + j) : 0.0f;
+    for (size_t i = 0; i < last; ++i) {
+      const LayerView& l = layers_[i];
+      float* out = act + layout.offset[i + 1];
+      AffineBlock(p + l.weight_offset, p + l.bias_offset, l.fan_in, l.fan_out, act + layout.offset[i], out);
+      if (i + 1 < last) {
+        Eigen::Map<Eigen::ArrayXf> z(out, static_cast<Eigen::Index>(l.fan_out) * kBlock);
+        z = z.tanh();
+      }
+    }
+    const float* y = act + layout.offset[last];
+    float* dy = del + layout.offset[last];
+    for (int o = 0; o < shape_.outputs; ++o)
+      for (int j = 0; j < kBlock; ++j) {
+        const size_t at = static_cast<size_t>(o) * kBlock + j;
+        dy[at] = j < nb ? scale * mask(o, b0 + j) * (y[at] - targets(o, b0 + j)) : 0.0f;
+      }
+    for (size_t i = last; i-- > 0;) {
+      const LayerView& l = layers_[i];
+      const float* a = act + layout.offset[i];
+      const float* d = del + layout.offset[i + 1];
+      for (int k = 0; k < l.fan_in; ++k)
+        for (int r = 0; r < l.fan_out; ++r)
+          AccumulateProducts(d + static_cast<size_t>(r) * kBlock, a + static_cast<size_t>(k) * kBlock,
+                             sums + (l.weight_offset + static_cast<Eigen::Index>(k) * l.fan_out + r) * kLanes);
+      for (int r = 0; r < l.fan_out; ++r)
+        AccumulateValues(d + static_cast<size_t>(r) * kBlock, sums + (l.bias_offset + r) * kLanes);
+      if (i > 0) BackBlock(p + l.weight_offset, l.fan_in, l.fan_out, d, a, del + layout.offset[i]);
+    }
+  }
   grad.resize(params_.size());
-  ws.deltas.resize(layers_.size());
-  ws.deltas.back() = output_gradient;
-  for (size_t i = layers_.size(); i-- > 0;) {
-    const LayerView& l = layers_[i];
-    Eigen::MatrixXf& delta = ws.deltas[i];
-    Eigen::Map<Eigen::MatrixXf>(grad.data() + l.weight_offset, l.fan_out, l.fan_in).noalias() =
-        delta * ws.activations[i].transpose();
-    Eigen::Map<Eigen::VectorXf>(grad.data() + l.bias_offset, l.fan_out) = delta.rowwise().sum();
-    if (i == 0) break;
-    // tanh'(z) = 1 - a^2 where a is the hidden activation.
-    Eigen::MatrixXf& below = ws.deltas[i - 1];
-    below.noalias() = Weights(l).transpose() * delta;
-    below.array() *= 1.0f - ws.activations[i].array().square();
+  for (Eigen::Index i = 0; i < grad.size(); ++i) {
+    float g = 0;
+    for (int q = 0; q < kLanes; ++q) g += sums[i * kLanes + q];
+    grad[i] = g;
   }
 }
 

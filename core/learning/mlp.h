@@ -45,14 +45,20 @@ class Mlp {
   // Outputs for one sample, without heap allocation (layers up to kMaxLayerWidth wide).
   void ForwardOne(const float* input, float* output) const;
 
-  // Forward pass keeping activations, then the gradient of L with respect to every parameter
-  // given dL/dOutput (outputs x N). Returns the outputs of the forward pass.
+  // Gradient, with respect to every parameter, of
+  //   L = scale / 2 * sum over samples j and outputs o of mask(o, j) * (y(o, j) - targets(o, j))^2
+  // where y = Forward(inputs); mask holds 0 or 1. The batch is walked a block of samples at a
+  // time, forward and back through every layer while the block's activations are in the L1
+  // cache; each gradient entry sums its block contributions in a fixed order, so the result
+  // does not depend on the machine's vector width.
   struct Workspace {
-    std::vector<Eigen::MatrixXf> activations;  // per layer, including the input
-    std::vector<Eigen::MatrixXf> deltas;
+    std::vector<float> activations;  // a block's activations of every layer, input included
+    std::vector<float> deltas;       // dL/dz of every layer's output, same layout
+    std::vector<float> partial_sums;
   };
-  const Eigen::MatrixXf& ForwardTrain(const Eigen::MatrixXf& inputs, Workspace& ws) const;
-  void Backward(const Eigen::MatrixXf& output_gradient, Workspace& ws, Eigen::VectorXf& parameter_gradient) const;
+  void SquaredErrorGradient(const Eigen::MatrixXf& inputs, const Eigen::MatrixXf& targets,
+                            const Eigen::MatrixXf& mask, float scale, Workspace& ws,
+                            Eigen::VectorXf& parameter_gradient) const;
 
  private:
   struct LayerView {

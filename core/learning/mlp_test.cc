@@ -40,27 +40,53 @@ TEST(Mlp, ForwardOneEqualsBatchedForwardAtTheWidestLayers) {
   }
 }
 
-TEST(Mlp, BackwardMatchesFiniteDifferences) {
+// 37 samples: one whole block, one partial, so the padding of the last block is exercised; a
+// mask that drops some outputs, as the output-per-action networks train only the taken action.
+TEST(Mlp, SquaredErrorGradientMatchesFiniteDifferences) {
   Mlp mlp(MlpShape{4, {6, 5}, 3});
   Random rng(11);
   mlp.InitializeRandom(rng);
-  Eigen::MatrixXf x = Eigen::MatrixXf::Random(4, 8);
-  Eigen::MatrixXf target = Eigen::MatrixXf::Random(3, 8);
-  auto loss = [&] { return 0.5 * (mlp.Forward(x) - target).squaredNorm(); };
+  const int n = 37;
+  const Eigen::MatrixXf x = Eigen::MatrixXf::Random(4, n);
+  const Eigen::MatrixXf target = Eigen::MatrixXf::Random(3, n);
+  Eigen::MatrixXf mask = Eigen::MatrixXf::Zero(3, n);
+  for (int j = 0; j < n; ++j) mask(j % 3, j) = 1.0f;
+  mask(1, n - 1) = 1.0f;
+  const float scale = 1.0f / n;
+  auto loss = [&] {
+    return 0.5 * scale * (mlp.Forward(x) - target).cwiseProduct(mask).squaredNorm();
+  };
   Mlp::Workspace ws;
   Eigen::VectorXf grad;
-  const Eigen::MatrixXf y = mlp.ForwardTrain(x, ws);
-  mlp.Backward(y - target, ws, grad);
+  mlp.SquaredErrorGradient(x, target, mask, scale, ws, grad);
+  ASSERT_EQ(grad.size(), mlp.parameters().size());
   const float h = 1e-2f;
-  for (Eigen::Index i = 0; i < grad.size(); i += 3) {
+  for (Eigen::Index i = 0; i < grad.size(); ++i) {
     const float saved = mlp.parameters()[i];
     mlp.parameters()[i] = saved + h;
     const double up = loss();
     mlp.parameters()[i] = saved - h;
     const double down = loss();
     mlp.parameters()[i] = saved;
-    EXPECT_NEAR(grad[i], (up - down) / (2 * h), 2e-3 + 2e-2 * std::abs(grad[i])) << "parameter " << i;
+    EXPECT_NEAR(grad[i], (up - down) / (2 * h), 2e-4 + 2e-2 * std::abs(grad[i])) << "parameter " << i;
   }
+}
+
+// A masked output's error must not reach any weight: only the unmasked output's row changes.
+TEST(Mlp, SquaredErrorGradientIgnoresMaskedOutputs) {
+  Mlp mlp(MlpShape{2, {4}, 2});
+  Random rng(5);
+  mlp.InitializeRandom(rng);
+  const Eigen::MatrixXf x = Eigen::MatrixXf::Random(2, 40);
+  Eigen::MatrixXf target = Eigen::MatrixXf::Random(2, 40);
+  Eigen::MatrixXf mask = Eigen::MatrixXf::Zero(2, 40);
+  mask.row(0).setOnes();
+  Mlp::Workspace ws;
+  Eigen::VectorXf before, after;
+  mlp.SquaredErrorGradient(x, target, mask, 1.0f, ws, before);
+  target.row(1).array() += 100.0f;
+  mlp.SquaredErrorGradient(x, target, mask, 1.0f, ws, after);
+  EXPECT_EQ(before, after);
 }
 
 TEST(Mlp, SameSeedSameWeights) {

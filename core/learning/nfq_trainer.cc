@@ -92,7 +92,6 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   Mlp::Workspace ws;
   Eigen::VectorXf gradient;
   Eigen::MatrixXf targets(mask.rows(), n);
-  Eigen::MatrixXf output_gradient(mask.rows(), n);
 
   // A normalised return is a weighted mean of costs, so no target can lie below the cheapest
   // cost seen or above the terminal value; clamping keeps the bootstrap from running away on
@@ -107,10 +106,7 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
           BellmanTarget(config_, frame, batch.costs[j], batch.terminal[static_cast<size_t>(j)], next_min[j]));
     rprop.Reset();
     for (int e = 0; e < config_.epochs; ++e) {
-      const Eigen::MatrixXf& q = mlp.ForwardTrain(x, ws);
-      output_gradient = (q - targets).cwiseProduct(mask);
-      output_gradient *= inv_n;
-      mlp.Backward(output_gradient, ws, gradient);
+      mlp.SquaredErrorGradient(x, targets, mask, inv_n, ws, gradient);
       if (config_.weight_decay > 0) gradient += static_cast<float>(config_.weight_decay) * mlp.parameters();
       rprop.Step(mlp.parameters(), gradient);
       ++stats.epochs;

@@ -36,8 +36,7 @@ TEST(Rprop, FitsASmoothFunction) {
   Mlp::Workspace ws;
   Eigen::VectorXf grad;
   for (int e = 0; e < 300; ++e) {
-    const Eigen::MatrixXf out = mlp.ForwardTrain(x, ws);
-    mlp.Backward((out - y) / 50.0f, ws, grad);
+    mlp.SquaredErrorGradient(x, y, Eigen::MatrixXf::Ones(1, 50), 1.0f / 50.0f, ws, grad);
     rprop.Step(mlp.parameters(), grad);
   }
   const double mse = (mlp.Forward(x) - y).squaredNorm() / 50.0;
