@@ -39,7 +39,8 @@ HomeLink::HomeLink(const AgentConfig& config, LogFn log)
 
 HomeLink::~HomeLink() {
   // A clean stop says so; a crash leaves it to the last will.
-  if (client_ && client_->connected()) client_->Publish(topics_.availability, "offline", true);
+  // A failed publish leaves it to the last will too.
+  if (client_ && client_->connected()) (void)client_->Publish(topics_.availability, "offline", true);
 }
 
 Result<std::unique_ptr<HomeLink>> HomeLink::Create(const AgentConfig& config, LogFn log) {

@@ -79,7 +79,8 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
     auto client = edge::mqtt::Client::Start({*broker, fmt::format("plugtherm-sim-{}", getpid())});
     if (!client.ok()) return client.status();
     link->mqtt_ = std::move(client).value();
-    for (const AgentLaunch& a : agents) link->mqtt_->Subscribe(dds::MqttSetpointTopic(a.zone_id));
+    // The client subscribes again on every connect, so a subscribe that fails now is retried there.
+    for (const AgentLaunch& a : agents) (void)link->mqtt_->Subscribe(dds::MqttSetpointTopic(a.zone_id));
   }
 
   const std::string domain = std::to_string(o.domain_id);
@@ -204,13 +205,12 @@ Result<std::string> CosimLink::AgentConfigFile(const std::string& zone_id) const
 }
 
 void CosimLink::SendState(const msg::ZoneState& state) {
-  if (!mqtt_) {
-    states_->Write(state);
-    return;
-  }
-  // Not connected yet, or lost: the resend in AwaitSetpoint says it again, so a failure here is
-  // deliberately not an error.
-  (void)mqtt_->Publish(dds::MqttStateTopic(state.zone_id()), dds::ZoneStateToJson(state), false);
+  // Not connected yet, lost, or refused by the writer: the resend in AwaitSetpoint says it again
+  // each second until the set-point comes, so a failure here is deliberately not an error.
+  if (mqtt_)
+    (void)mqtt_->Publish(dds::MqttStateTopic(state.zone_id()), dds::ZoneStateToJson(state), false);
+  else
+    (void)states_->Write(state);
 }
 
 Status CosimLink::PublishState(const msg::ZoneState& state) {
