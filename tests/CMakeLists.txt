@@ -12,6 +12,7 @@ add_executable(plugtherm-unit-tests
   ../core/learning/bellman_target_test.cc
   ../core/learning/nfq_trainer_test.cc
   ../core/control/rules_test.cc
+  ../core/control/retrainer_test.cc
   ../core/control/decision_cycle_test.cc
   ../core/control/nfq_rules_test.cc
   ../core/control/controller_config_keys_test.cc

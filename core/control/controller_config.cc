@@ -27,6 +27,7 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.guard_hold_periods = 6;
   c.decide_every_periods = 3;
   c.prior_days = 7;
+  c.training_window_days = 28;
   c.prior_is_default = true;
   c.prior_exponent = 3;
   c.switch_margin = 0.05;
@@ -91,6 +92,7 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
           {"guard_hold_periods", D(c.guard_hold_periods), 0, 1000},
           {"decide_every_periods", D(c.decide_every_periods), 1, 144},
           {"prior_days", D(c.prior_days), 0, 3650},
+          {"training_window_days", D(c.training_window_days), 0, 3650},
           {"prior_deadband", c.prior_deadband, 0.01, 1},
           {"prior_exponent", c.prior_exponent, 0.1, 10},
           {"switch_margin", c.switch_margin, 0, 10},

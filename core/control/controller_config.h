@@ -40,6 +40,11 @@ struct ControllerConfig {
   learning::NfqConfig nfq;            // gamma 0.98 (paper), Rprop constants (DESIGN.md)
   learning::ExplorationConfig exploration;
   int min_transitions_to_train = 12;  // two hours of data before the first fit
+  // A retrain fits the transitions of the last training_window_days days before the newest one
+  // (0: the whole book, the paper's growing batch). The cost scaler still replays the whole
+  // book. A house's response drifts with the season, and a window keeps a retrain's time and
+  // memory bounded however old the book grows (a year's book is 50 000 transitions).
+  int training_window_days = 0;
   uint64_t seed = 1;
 
   // Where nfq departs from the paper; every one off (the paper's rule) in nfq-paper.

@@ -60,6 +60,7 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("guard_hold_periods", cc.guard_hold_periods);
   k.Get("decide_every_periods", cc.decide_every_periods);
   k.Get("prior_days", cc.prior_days);
+  k.Get("training_window_days", cc.training_window_days);
   k.Get("prior_deadband", cc.prior_deadband);
   k.Get("prior_is_default", cc.prior_is_default);
   k.Get("prior_exponent", cc.prior_exponent);

@@ -10,12 +10,17 @@
 namespace plugtherm::control {
 namespace {
 
-// Transitions 1..up_to_seq as NFQ samples, costed with a scaler replayed over them. The caller
-// checked up_to_seq <= size(), so it fits the iterator's difference type on 32-bit too.
+// The NFQ samples of transitions 1..up_to_seq: those of the training window, costed with a
+// scaler replayed over all of them. The caller checked up_to_seq <= size(), so it fits the
+// iterator's difference type on 32-bit too.
 std::vector<learning::TrainingSample> SamplesUpTo(const ControllerConfig& config, const std::vector<Transition>& transitions,
                                                   int64_t up_to_seq, double tradeoff) {
   const std::vector<Transition> batch(transitions.begin(), transitions.begin() + static_cast<std::ptrdiff_t>(up_to_seq));
-  return BuildTrainingSet(batch, ReplayCostModel(batch, tradeoff), config);
+  const CostModel cost = ReplayCostModel(batch, tradeoff);
+  if (config.training_window_days <= 0) return BuildTrainingSet(batch, cost, config);
+  const LocalSeconds after = batch.back().step_time - static_cast<LocalSeconds>(config.training_window_days) * 86400;
+  const auto first = std::find_if(batch.begin(), batch.end(), [after](const Transition& t) { return t.step_time > after; });
+  return BuildTrainingSet(std::vector<Transition>(first, batch.end()), cost, config);
 }
 
 }  // namespace
