@@ -9,6 +9,9 @@ namespace {
 // JSON never holds NaN or inf: a missing value is null.
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+// Nor does the Markdown: a missing figure (no admissible fixed set-point) reads "n/a".
+std::string Fixed(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a"; }
+
 nlohmann::json ToJson(const Spread& s) {
   nlohmann::json values = nlohmann::json::array();
   for (double v : s.values) values.push_back(Number(v));
@@ -55,16 +58,18 @@ std::string CompareToMarkdown(const CompareResult& r) {
   std::string out = fmt::format("Seeds {}; J = tr E/E_rbc + (1-tr) P/P_rbc (lower is better); mean (min..max) over seeds.\n",
                                 fmt::join(r.seeds, ", "));
   for (const CompareCell& c : r.cells) {
-    out += fmt::format("\n### {} tr={:g}: best admissible fixed {} J {:.3f}, schedule {:.3f}, oracle {:.3f}\n\n",
-                       ToString(c.season), c.tradeoff, c.best_fixed.empty() ? "none" : c.best_fixed, c.best_fixed_j,
-                       c.schedule_j, c.oracle_j);
+    out += fmt::format("\n### {} tr={:g}: best admissible fixed {} J {}, schedule {}, oracle {}\n\n",
+                       ToString(c.season), c.tradeoff, c.best_fixed.empty() ? "none" : c.best_fixed,
+                       Fixed(c.best_fixed_j, 3), Fixed(c.schedule_j, 3), Fixed(c.oracle_j, 3));
     out += "| controller | J | J / best fixed | first week J | energy kWh | mean abs PMV | abs PMV > 0.75 | changes/day | reversals/day | oracle share |\n";
     out += "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ControllerRow& row : c.rows) {
-      out += fmt::format("| {} | {:.3f} ({:.3f}..{:.3f}) | {:.3f} | {:.3f} | {:.1f} | {:.3f} | {:.1f} % | {:.1f} | {:.1f} | {:.0f} % |\n",
-                         row.controller, row.j.mean, row.j.min, row.j.max, row.j.mean / c.best_fixed_j,
-                         row.first_days_j.mean, row.energy_kwh.mean, row.mean_abs_pmv.mean, 100 * row.share_over_075.mean,
-                         row.changes_per_day.mean, row.reversals_per_day.mean, 100 * row.oracle_share);
+      out += fmt::format("| {} | {} ({}..{}) | {} | {} | {} | {} | {} % | {} | {} | {} % |\n", row.controller,
+                         Fixed(row.j.mean, 3), Fixed(row.j.min, 3), Fixed(row.j.max, 3),
+                         Fixed(row.j.mean / c.best_fixed_j, 3), Fixed(row.first_days_j.mean, 3),
+                         Fixed(row.energy_kwh.mean, 1), Fixed(row.mean_abs_pmv.mean, 3),
+                         Fixed(100 * row.share_over_075.mean, 1), Fixed(row.changes_per_day.mean, 1),
+                         Fixed(row.reversals_per_day.mean, 1), Fixed(100 * row.oracle_share, 0));
     }
   }
   return out;
