@@ -38,6 +38,7 @@ std::string CanonicalLearningText(const ControllerConfig& c) {
   Put(out, "rprop.min_step", double{n.rprop.min_step});
   Put(out, "rprop.max_step", double{n.rprop.max_step});
   Put(out, "period_s", int64_t{c.period_s});
+  Put(out, "training_window_days", int64_t{c.training_window_days});
   Put(out, "features.setpoint", c.features.setpoint);
   Put(out, "features.hour_of_day", c.features.hour_of_day);
   Put(out, "terminals_end_episodes", c.terminals_end_episodes);

@@ -37,6 +37,7 @@ TEST(LearningConfigDigest, EveryLearningFieldChangesIt) {
       {"min_step", [](ControllerConfig& c) { c.nfq.rprop.min_step = 1e-7f; }},
       {"max_step", [](ControllerConfig& c) { c.nfq.rprop.max_step = 10.0f; }},
       {"period_s", [](ControllerConfig& c) { c.period_s = 300; }},
+      {"training_window_days", [](ControllerConfig& c) { c.training_window_days = 28; }},
       {"setpoint feature", [](ControllerConfig& c) { c.features.setpoint = !c.features.setpoint; }},
       {"hour feature", [](ControllerConfig& c) { c.features.hour_of_day = !c.features.hour_of_day; }},
       {"terminals_end_episodes", [](ControllerConfig& c) { c.terminals_end_episodes = !c.terminals_end_episodes; }},
