@@ -142,7 +142,7 @@ void BackBlock(const float* w, int fan_in, int fan_out, const float* delta, cons
 
 }  // namespace
 
-void Mlp::SquaredErrorGradient(const Eigen::MatrixXf& inputs, const Eigen::MatrixXf& targets,
+void Mlp::SquaredErrorGradient(const RowMajorMatrixXf& inputs, const Eigen::MatrixXf& targets,
                                const Eigen::MatrixXf& mask, float scale, Workspace& ws,
                                Eigen::VectorXf& grad) const {
   const BlockLayout layout(shape_.Widths());
@@ -159,8 +159,12 @@ void Mlp::SquaredErrorGradient(const Eigen::MatrixXf& inputs, const Eigen::Matri
     float* del = ws.deltas.data();
     // Columns past the batch's end stay zero in the input and in the output delta, so they
     // contribute nothing.
-    for (int k = 0; k < shape_.inputs; ++k)
-      for (int j = 0; j < kBlock; ++j) act[static_cast<size_t>(k) * kBlock + j] = j < nb ? inputs(k, b0 + j) : 0.0f;
+    for (int k = 0; k < shape_.inputs; ++k) {
+      const float* x = inputs.data() + static_cast<Eigen::Index>(k) * n + b0;
+      float* a = act + static_cast<size_t>(k) * kBlock;
+      std::copy(x, x + nb, a);
+      std::fill(a + nb, a + kBlock, 0.0f);
+    }
     for (size_t i = 0; i < last; ++i) {
       const LayerView& l = layers_[i];
       float* out = act + layout.offset[i + 1];

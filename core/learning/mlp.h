@@ -47,7 +47,8 @@ class Mlp {
 
   // Gradient, with respect to every parameter, of
   //   L = scale / 2 * sum over samples j and outputs o of mask(o, j) * (y(o, j) - targets(o, j))^2
-  // where y = Forward(inputs); mask holds 0 or 1. The batch is walked a block of samples at a
+  // where y = Forward(inputs); mask holds 0 or 1. The inputs are row-major, each input's samples
+  // side by side, as a block reads them (the caller converts once for its many epochs). The batch is walked a block of samples at a
   // time, forward and back through every layer while the block's activations are in the L1
   // cache; each gradient entry sums its block contributions in a fixed order, so the result
   // does not depend on the machine's vector width.
@@ -56,7 +57,8 @@ class Mlp {
     std::vector<float> deltas;       // dL/dz of every layer's output, same layout
     std::vector<float> partial_sums;
   };
-  void SquaredErrorGradient(const Eigen::MatrixXf& inputs, const Eigen::MatrixXf& targets,
+  using RowMajorMatrixXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  void SquaredErrorGradient(const RowMajorMatrixXf& inputs, const Eigen::MatrixXf& targets,
                             const Eigen::MatrixXf& mask, float scale, Workspace& ws,
                             Eigen::VectorXf& parameter_gradient) const;
 

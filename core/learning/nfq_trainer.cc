@@ -82,7 +82,7 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
 
   const Batch batch = ToBatch(samples, model.feature_count());
   model.FitInputScaling(batch.states);
-  const Eigen::MatrixXf x = model.FitInputs(batch.states, batch.actions);
+  const Mlp::RowMajorMatrixXf x = model.FitInputs(batch.states, batch.actions);
   const Eigen::MatrixXf mask = model.FitMask(batch.actions);
   const Eigen::Index n = x.cols();
   const float inv_n = 1.0f / static_cast<float>(n);
