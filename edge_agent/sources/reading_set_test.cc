@@ -91,12 +91,12 @@ TEST_F(ReadingSetTest, CumulativeMeterGivesTheStepsEnergy) {
   meter.cumulative = true;
   ReadingSet set({meter}, 600);
   control::Observation o;
-  set.Offer("plug/energy", R"({"energy": 120.5})", 0);
+  ASSERT_TRUE(set.Offer("plug/energy", R"({"energy": 120.5})", 0).ok());
   EXPECT_FALSE(set.Fill(o, 1).ok());  // the first total: no difference yet
-  set.Offer("plug/energy", R"({"energy": 120.75})", 2);
+  ASSERT_TRUE(set.Offer("plug/energy", R"({"energy": 120.75})", 2).ok());
   ASSERT_TRUE(set.Fill(o, 3).ok());
   EXPECT_DOUBLE_EQ(o.energy_kwh, 0.25);
-  set.Offer("plug/energy", R"({"energy": 0.5})", 4);
+  ASSERT_TRUE(set.Offer("plug/energy", R"({"energy": 0.5})", 4).ok());
   EXPECT_NE(set.Fill(o, 5).message().find("meter reset"), std::string::npos);
 }
 

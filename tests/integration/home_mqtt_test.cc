@@ -36,7 +36,7 @@ class Observer {
     o.broker = *edge::mqtt::ParseBrokerUrl(url);
     o.client_id = "test-observer";
     client_ = std::move(edge::mqtt::Client::Start(o)).value();
-    client_->Subscribe("#");
+    (void)client_->Subscribe("#");  // not connected yet is fine: the client subscribes on connect
   }
   edge::mqtt::Client& client() { return *client_; }
   // Waits until `done` holds for the last message on `topic`.
