@@ -84,7 +84,7 @@ namespace {
 // hundred floats, and a multiple of kLanes.
 constexpr int kBlock = 32;
 // Partial sums per gradient entry: block contributions are summed lane by lane, which the
-// compiler vectorises without reassociating (one vector register on SSE or NEON at 4 or 8).
+// compiler vectorises without reassociating (two 4-wide SSE or NEON registers; scalar on ARMv6).
 constexpr int kLanes = 8;
 static_assert(kBlock % kLanes == 0);
 
