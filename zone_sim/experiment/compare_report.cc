@@ -1,5 +1,7 @@
 #include "zone_sim/experiment/compare_report.h"
 
+#include "zone_sim/experiment/report.h"
+
 #include <cmath>
 #include <fmt/format.h>
 
@@ -8,9 +10,6 @@ namespace {
 
 // JSON never holds NaN or inf: a missing value is null.
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-// Nor does the Markdown: a missing figure (no admissible fixed set-point) reads "n/a".
-std::string Fixed(double v, int digits) { return std::isfinite(v) ? fmt::format("{:.{}f}", v, digits) : "n/a"; }
 
 nlohmann::json ToJson(const Spread& s) {
   nlohmann::json values = nlohmann::json::array();
@@ -60,16 +59,16 @@ std::string CompareToMarkdown(const CompareResult& r) {
   for (const CompareCell& c : r.cells) {
     out += fmt::format("\n### {} tr={:g}: best admissible fixed {} J {}, schedule {}, oracle {}\n\n",
                        ToString(c.season), c.tradeoff, c.best_fixed.empty() ? "none" : c.best_fixed,
-                       Fixed(c.best_fixed_j, 3), Fixed(c.schedule_j, 3), Fixed(c.oracle_j, 3));
+                       FormatFinite(c.best_fixed_j, "{:.3f}"), FormatFinite(c.schedule_j, "{:.3f}"), FormatFinite(c.oracle_j, "{:.3f}"));
     out += "| controller | J | J / best fixed | first week J | energy kWh | mean abs PMV | abs PMV > 0.75 | changes/day | reversals/day | oracle share |\n";
     out += "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ControllerRow& row : c.rows) {
       out += fmt::format("| {} | {} ({}..{}) | {} | {} | {} | {} | {} % | {} | {} | {} % |\n", row.controller,
-                         Fixed(row.j.mean, 3), Fixed(row.j.min, 3), Fixed(row.j.max, 3),
-                         Fixed(row.j.mean / c.best_fixed_j, 3), Fixed(row.first_days_j.mean, 3),
-                         Fixed(row.energy_kwh.mean, 1), Fixed(row.mean_abs_pmv.mean, 3),
-                         Fixed(100 * row.share_over_075.mean, 1), Fixed(row.changes_per_day.mean, 1),
-                         Fixed(row.reversals_per_day.mean, 1), Fixed(100 * row.oracle_share, 0));
+                         FormatFinite(row.j.mean, "{:.3f}"), FormatFinite(row.j.min, "{:.3f}"), FormatFinite(row.j.max, "{:.3f}"),
+                         FormatFinite(row.j.mean / c.best_fixed_j, "{:.3f}"), FormatFinite(row.first_days_j.mean, "{:.3f}"),
+                         FormatFinite(row.energy_kwh.mean, "{:.1f}"), FormatFinite(row.mean_abs_pmv.mean, "{:.3f}"),
+                         FormatFinite(100 * row.share_over_075.mean, "{:.1f}"), FormatFinite(row.changes_per_day.mean, "{:.1f}"),
+                         FormatFinite(row.reversals_per_day.mean, "{:.1f}"), FormatFinite(100 * row.oracle_share, "{:.0f}"));
     }
   }
   return out;

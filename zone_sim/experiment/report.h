@@ -1,6 +1,8 @@
 // Experiment results as JSON and CSV, the formats `plugtherm-sim run` and `table1` write.
 #pragma once
 
+#include <cmath>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -18,5 +20,10 @@ Status WriteText(const std::string& path, const std::string& text);
 Status CheckFinite(const nlohmann::json& j);
 // CheckFinite, then j.dump(2) and a newline to `path`.
 Status WriteJson(const std::string& path, const nlohmann::json& j);
+// The Markdown reports' one rule for a missing figure (NaN or inf, e.g. a ratio to a best fixed
+// set-point that no set-point was admissible for): it reads "n/a", never "nan".
+inline std::string FormatFinite(double v, fmt::format_string<double> spec) {
+  return std::isfinite(v) ? fmt::format(spec, double{v}) : "n/a";  // a prvalue, as spec was made for
+}
 
 }  // namespace plugtherm::sim::experiment

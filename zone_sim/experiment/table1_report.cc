@@ -61,7 +61,7 @@ nlohmann::json SeasonJson(const std::vector<Table1Run>& runs, Season s) {
   return sj;
 }
 
-std::string Pct(double v) { return std::isfinite(v) ? fmt::format("{:+.1f} %", v) : "n/a"; }
+std::string Pct(double v) { return FormatFinite(v, "{:+.1f} %"); }
 
 std::string MarkdownIntro(const Table1Options& o, const SeasonView& w, const SeasonView& s, double wall_s) {
   std::string md = fmt::format("# Table 1 on {} with {}\n\n", o.building->name, std::filesystem::path(o.weather->epw().name).filename().string());
