@@ -16,6 +16,9 @@ add_library(plugtherm_core STATIC
   learning/bellman_target.cc
   learning/nfq_trainer.cc
   control/decision_cycle.cc
+  control/action_selector.cc
+  control/response_model.cc
+  control/setpoint_source.cc
   control/reading_rules.cc
   control/features.cc
   control/retrainer.cc

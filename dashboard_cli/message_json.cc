@@ -15,7 +15,7 @@ nlohmann::json Array4(const std::array<double, 4>& a) { return {Num(a[0]), Num(a
 }  // namespace
 
 const char* SourceName(uint8_t source) {
-  return source <= static_cast<uint8_t>(control::SetpointSource::kManual) ? control::ToString(static_cast<control::SetpointSource>(source)) : "unknown";
+  return source <= static_cast<uint8_t>(control::kLastSetpointSource) ? control::ToString(static_cast<control::SetpointSource>(source)) : "unknown";
 }
 
 nlohmann::json ToJson(const msg::ZoneState& m) {

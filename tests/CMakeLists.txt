@@ -14,6 +14,8 @@ add_executable(plugtherm-unit-tests
   ../core/control/rules_test.cc
   ../core/control/retrainer_test.cc
   ../core/control/decision_cycle_test.cc
+  ../core/control/action_selector_test.cc
+  ../core/control/response_model_test.cc
   ../core/control/nfq_rules_test.cc
   ../core/control/controller_config_keys_test.cc
   ../core/control/learning_digest_test.cc
@@ -71,13 +73,15 @@ add_test(NAME cli.sim_commands COMMAND ${CMAKE_COMMAND}
 
 # Integration: real processes over DDS on loopback, each test on its own domain.
 set(SIM_DATA ${PROJECT_SOURCE_DIR}/zone_sim/data)
+# Past the rule's two days, so that the learnt response model decides (MODEL_DECIDES).
 add_test(NAME integration.lockstep_equality COMMAND ${CMAKE_COMMAND}
-  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=171
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=171 -DDAYS=4 "-DCONTROLLER_TOML=prior_days = 2" -DMODEL_DECIDES=1
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_equality -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 # A non-default network: the trainer must read it from --controller-config too, or it refuses.
-# With a one-day prior, nfq's learned policy decides from the second day.
+# With a one-day prior, nfq-network's network decides from the second day (NETWORK_DECIDES).
 add_test(NAME integration.lockstep_network COMMAND ${CMAKE_COMMAND}
-  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=177 -DDAYS=3 "-DCONTROLLER_TOML=hidden_units = [6, 6]|prior_days = 1"
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=177 -DDAYS=3 -DCONTROLLER=nfq-network -DNETWORK_DECIDES=1
+  "-DCONTROLLER_TOML=hidden_units = [6, 6]|prior_days = 1"
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_network -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 # The paper's controller, distributed, is the in-process one too.
 add_test(NAME integration.lockstep_paper COMMAND ${CMAKE_COMMAND}

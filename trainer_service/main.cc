@@ -27,8 +27,8 @@ int main(int argc, char** argv) {
   app.add_option("--workers", config.workers, "zones trained at once")->check(CLI::Range(1, 64));
   app.add_flag("--exit-with-parent", config.exit_with_parent, "stop when the parent process is gone (plugtherm-sim uses it)");
   std::string controller_config, variant = "nfq";
-  app.add_option("--controller", variant, "the agents' learning controller: nfq or nfq-paper")
-      ->check(CLI::IsMember({"nfq", "nfq-paper"}));
+  app.add_option("--controller", variant, "the agents' learning controller: nfq, nfq-paper, pmv-rule or nfq-network")
+      ->check(CLI::IsMember({"nfq", "nfq-paper", "pmv-rule", "nfq-network"}));
   app.add_option("--controller-config", controller_config,
                  "TOML of controller keys (network and NFQ); they must match the agents' (plugtherm-sim passes the same file)");
   try {

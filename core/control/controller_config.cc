@@ -7,18 +7,47 @@
 
 namespace plugtherm::control {
 
-const char* ToString(ControllerVariant v) { return v == ControllerVariant::kNfq ? "nfq" : "nfq-paper"; }
+const char* ToString(ControllerVariant v) {
+  switch (v) {
+    case ControllerVariant::kNfq: return "nfq";
+    case ControllerVariant::kNfqPaper: return "nfq-paper";
+    case ControllerVariant::kPmvRule: return "pmv-rule";
+    case ControllerVariant::kNfqNetwork: return "nfq-network";
+  }
+  return "unknown";
+}
 
 Result<ControllerVariant> ParseControllerVariant(const std::string& text) {
   if (text == "nfq") return ControllerVariant::kNfq;
   if (text == "nfq-paper") return ControllerVariant::kNfqPaper;
-  return Status::InvalidArgument(fmt::format("controller '{}': 'nfq' or 'nfq-paper'", text));
+  if (text == "pmv-rule") return ControllerVariant::kPmvRule;
+  if (text == "nfq-network") return ControllerVariant::kNfqNetwork;
+  return Status::InvalidArgument(fmt::format("controller '{}': 'nfq', 'nfq-paper', 'pmv-rule' or 'nfq-network'", text));
+}
+
+ControllerConfig RuleAlone(ControllerConfig nfq) {
+  nfq.variant = ControllerVariant::kPmvRule;
+  nfq.prior_days = kRuleAloneDays;
+  return nfq;
+}
+
+bool IsDerivedFromNfq(ControllerVariant v) { return v == ControllerVariant::kPmvRule || v == ControllerVariant::kNfqNetwork; }
+
+ControllerConfig DeriveFromNfq(ControllerVariant variant, ControllerConfig nfq) {
+  if (variant == ControllerVariant::kPmvRule) return RuleAlone(std::move(nfq));
+  if (variant == ControllerVariant::kNfqNetwork) {
+    nfq.variant = variant;
+    nfq.anticipate = false;
+    nfq.network_decides = true;
+  }
+  return nfq;
 }
 
 ControllerConfig PresetConfig(ControllerVariant variant) {
   ControllerConfig c;
   c.variant = variant;
   if (variant == ControllerVariant::kNfqPaper) return c;
+  if (IsDerivedFromNfq(variant)) return DeriveFromNfq(variant, PresetConfig(ControllerVariant::kNfq));
   c.features = {.setpoint = true, .hour_of_day = true};
   c.network = learning::QNetworkShape(learning::ActionEncoding::kActionInput, {10, 10}, FeatureCount(c.features));
   c.nfq.gamma = 0.9;
@@ -37,6 +66,11 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.comfort_penalty = 1.0;
   c.mask_bound_actions = true;
   c.radiant_sensor = true;
+  // After the rule's days the rule acts on the PMV its learnt response model predicts; the
+  // network is still trained and its Q reported, but does not decide (README: it lost to the
+  // rule in 4 of 6 Athens cells, the anticipating rule beats it).
+  c.anticipate = true;
+  c.network_decides = false;
   return c;
 }
 
@@ -91,10 +125,11 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
           {"guard_band", c.guard_band, 0, c.comfort_limit},
           {"guard_hold_periods", D(c.guard_hold_periods), 0, 1000},
           {"decide_every_periods", D(c.decide_every_periods), 1, 144},
-          {"prior_days", D(c.prior_days), 0, 3650},
+          {"prior_days", D(c.prior_days), 0, kRuleAloneDays},
           {"training_window_days", D(c.training_window_days), 0, 3650},
           {"prior_deadband", c.prior_deadband, 0.01, 1},
           {"prior_exponent", c.prior_exponent, 0.1, 10},
+          {"anticipate_periods", D(c.anticipate_periods), 1, 12},
           {"switch_margin", c.switch_margin, 0, 10},
       });
       !s.ok())

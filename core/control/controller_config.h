@@ -17,7 +17,13 @@ namespace plugtherm::control {
 // nfq-paper: the paper's controller as published (the struct's defaults below).
 // nfq: the product's default, which changes what the paper leaves open or gets wrong
 // (PresetConfig; README "The default learning controller" says what each change bought).
-enum class ControllerVariant { kNfq, kNfqPaper };
+// pmv-rule: the default's rule alone, its learning switched off (nfq with prior_days =
+// kRuleAloneDays), the ablation every learning result is judged against.
+// nfq-network: the default before session 7, in which the network decides after the rule's
+// days (network_decides, no anticipation); kept to compare, it lost to its own rule.
+enum class ControllerVariant { kNfq, kNfqPaper, kPmvRule, kNfqNetwork };
+// prior_days of the rule alone: the largest the key takes (ten years).
+inline constexpr int kRuleAloneDays = 3650;
 const char* ToString(ControllerVariant v);
 Result<ControllerVariant> ParseControllerVariant(const std::string& text);
 
@@ -72,6 +78,16 @@ struct ControllerConfig {
   // After prior_days, the prior's move replaces "keep" as the default the policy departs from
   // only when another action's Q is lower by more than switch_margin.
   bool prior_is_default = false;
+  // After prior_days, the rule acts on the PMV that the learnt response model
+  // (control/response_model.h) predicts for the end of the period, not the PMV it sees.
+  bool anticipate = false;
+  // How far ahead it predicts: the move, then the set-point kept for the rest.
+  int anticipate_periods = 1;
+  // After prior_days, the network decides (every decide_every_periods periods); false: the
+  // rule decides every period (with anticipate, the learnt response model is the learning).
+  bool network_decides = true;
+  // Between the network's decisions the rule acts (true) or the set-point is kept (false).
+  bool rule_between_decisions = false;
   bool retrain_on_terminal = true;     // (paper) retrain after every terminal cost
   bool terminals_end_episodes = true;  // (paper) a terminal's target is not bootstrapped
   // Added to the standardised cost of a step that ends with |PMV| > comfort_limit, so the
@@ -95,6 +111,13 @@ struct ControllerConfig {
 
 // The settings of a variant; other keys are then read on top.
 ControllerConfig PresetConfig(ControllerVariant variant);
+// The same controller with its learning switched off: variant pmv-rule, prior_days =
+// kRuleAloneDays, every other setting as given.
+ControllerConfig RuleAlone(ControllerConfig config);
+// pmv-rule and nfq-network are nfq with a switch or two: whatever a file tunes for nfq, they
+// keep, so that the comparison is of the switch alone.
+bool IsDerivedFromNfq(ControllerVariant variant);
+ControllerConfig DeriveFromNfq(ControllerVariant variant, ControllerConfig nfq);
 
 // Values no controller can run with (tradeoff outside 0..1, gamma outside [0, 1), no epochs,
 // negative weight decay, a network that is neither action encoding): an error naming the value.

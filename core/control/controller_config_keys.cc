@@ -25,7 +25,7 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   std::string variant = ToString(cc.variant);
   k.Get("controller", variant);
   if (auto v = ParseControllerVariant(variant); !v.ok())
-    k.Refuse("controller", fmt::format("'nfq' or 'nfq-paper', not '{}'", variant));
+    k.Refuse("controller", fmt::format("'nfq', 'nfq-paper', 'pmv-rule' or 'nfq-network', not '{}'", variant));
   else if (*v != cc.variant)
     cc = PresetConfig(*v);
   k.Get("tradeoff", cc.tradeoff);
@@ -64,6 +64,10 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("prior_deadband", cc.prior_deadband);
   k.Get("prior_is_default", cc.prior_is_default);
   k.Get("prior_exponent", cc.prior_exponent);
+  k.Get("anticipate", cc.anticipate);
+  k.Get("anticipate_periods", cc.anticipate_periods);
+  k.Get("network_decides", cc.network_decides);
+  k.Get("rule_between_decisions", cc.rule_between_decisions);
   k.Get("retrain_on_terminal", cc.retrain_on_terminal);
   k.Get("terminals_end_episodes", cc.terminals_end_episodes);
   k.Get("comfort_penalty", cc.comfort_penalty);
@@ -84,6 +88,19 @@ Status LoadControllerConfig(const std::string& path, ControllerConfig& config) {
 }
 
 Result<ControllerConfig> ControllerConfigFor(ControllerVariant variant, const std::string& path) {
+  // The rule alone is the default's configuration, whatever the file tunes, with the learning off.
+  if (IsDerivedFromNfq(variant)) {
+    ControllerConfig config = PresetConfig(ControllerVariant::kNfq);
+    if (!path.empty())
+      if (Status s = LoadControllerConfig(path, config); !s.ok()) return s;
+    if (config.variant == ControllerVariant::kNfqPaper)
+      return Status::InvalidArgument(
+          fmt::format("{}: key controller is 'nfq-paper' but '{}' was asked for", path, ToString(variant)));
+    if (config.variant != ControllerVariant::kNfq && config.variant != variant)
+      return Status::InvalidArgument(fmt::format("{}: key controller is '{}' but '{}' was asked for", path,
+                                                 ToString(config.variant), ToString(variant)));
+    return DeriveFromNfq(variant, config);
+  }
   ControllerConfig config = PresetConfig(variant);
   if (path.empty()) return config;
   if (Status s = LoadControllerConfig(path, config); !s.ok()) return s;

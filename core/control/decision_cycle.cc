@@ -21,34 +21,7 @@ learning::StateVector ToState(const Observation& o) {
 
 int64_t DayIndex(LocalSeconds t) { return t >= 0 ? t / 86400 : (t - 86399) / 86400; }
 
-bool Allows(uint8_t allowed, Action a) { return (allowed >> static_cast<int>(a)) & 1u; }
-
-// The lowest Q among the allowed actions; ties go to the first (keep before a move).
-Action Greedy(const learning::QValues& q, uint8_t allowed) {
-  Action best = Action::kKeep;
-  float best_q = std::numeric_limits<float>::infinity();
-  for (int a = 0; a < learning::kActionCount; ++a) {
-    if (Allows(allowed, static_cast<Action>(a)) && q[static_cast<size_t>(a)] < best_q) {
-      best_q = q[static_cast<size_t>(a)];
-      best = static_cast<Action>(a);
-    }
-  }
-  return best;
-}
-
 }  // namespace
-
-const char* ToString(SetpointSource s) {
-  switch (s) {
-    case SetpointSource::kPolicy: return "policy";
-    case SetpointSource::kExploration: return "exploration";
-    case SetpointSource::kFailsafe: return "failsafe";
-    case SetpointSource::kHold: return "hold";
-    case SetpointSource::kUnoccupied: return "unoccupied";
-    case SetpointSource::kManual: return "manual";
-  }
-  return "unknown";
-}
 
 DecisionCycle::DecisionCycle(ControllerConfig config, std::string zone_id, storage::TransitionsBook* book,
                              const Clock* clock, Options options)
@@ -132,6 +105,7 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   t.terminal = IsTerminal(p.pmv, next_pmv, config_.comfort_limit);
   t.setpoint_c = p.setpoint_c;
   t.manual = p.manual;
+  t.source = p.manual ? SetpointSource::kManual : p.source;
 
   cost_.Observe(t.energy_kwh, std::fabs(t.next_pmv));
   transitions_.push_back(t);
@@ -158,10 +132,15 @@ void DecisionCycle::SetModel(learning::QModel model, uint64_t version, int64_t t
   model_version_ = version;
   model_trained_up_to_seq_ = trained_up_to_seq;
   model_trained_ = true;
+  // The response model learns from the same transitions as the network, so a restored or
+  // received model brings back the same anticipation.
+  if (config_.anticipate) response_ = ResponseModel::Fit(config_, transitions_, trained_up_to_seq);
 }
 
 bool DecisionCycle::Retrain() {
   if (static_cast<int>(transitions_.size()) < config_.min_transitions_to_train) return false;
+  // The rule alone (pmv-rule) never asks the network; a fit would be work for nothing.
+  if (config_.prior_days >= kRuleAloneDays) return false;
   RetrainRequest request;
   request.zone_id = zone_id_;
   request.request_id = ++retrain_requests_;
@@ -177,81 +156,6 @@ bool DecisionCycle::Retrain() {
   last_retrain_time_ = clock_->Now();
   ++stats_.retrains;
   return true;
-}
-
-Action DecisionCycle::ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, Action fallback,
-                                            SetpointSource& source) {
-  if (rng_.Uniform() < epsilon_.epsilon()) {
-    source = SetpointSource::kExploration;
-    if (allowed == learning::kAllActions) return static_cast<Action>(rng_.Below(learning::kActionCount));
-    Action options[learning::kActionCount];
-    uint32_t n = 0;
-    for (int a = 0; a < learning::kActionCount; ++a)
-      if (Allows(allowed, static_cast<Action>(a))) options[n++] = static_cast<Action>(a);
-    return options[rng_.Below(n)];
-  }
-  source = SetpointSource::kPolicy;
-  const Action best = Greedy(q, allowed);
-  if (best != fallback && Allows(allowed, fallback) &&
-      q[static_cast<size_t>(fallback)] - q[static_cast<size_t>(best)] <= config_.switch_margin)
-    return fallback;
-  return best;
-}
-
-bool DecisionCycle::InPriorPeriod(LocalSeconds now) const {
-  if (config_.prior_days <= 0) return false;
-  return transitions_.empty() || now - transitions_.front().step_time < static_cast<int64_t>(config_.prior_days) * 86400;
-}
-
-Action DecisionCycle::PriorMove(double pmv, LocalSeconds now, uint8_t allowed) const {
-  const double cheap_side = config_.comfort.IsSummer(ToCivil(now).month) ? 1.0 : -1.0;
-  const double target =
-      cheap_side * std::pow(config_.tradeoff, config_.prior_exponent) * (config_.comfort_limit - config_.guard_band);
-  Action a = Action::kKeep;
-  if (pmv < target - config_.prior_deadband) a = Action::kIncrease;
-  if (pmv > target + config_.prior_deadband) a = Action::kDecrease;
-  return Allows(allowed, a) ? a : Action::kKeep;
-}
-
-bool DecisionCycle::PolicyDecidesAt(LocalSeconds now) const {
-  if (config_.decide_every_periods <= 1) return true;
-  const int64_t into_day = ((now % 86400) + 86400) % 86400 - static_cast<int64_t>(config_.occupied_from_hour) * 3600;
-  return (into_day / config_.period_s) % config_.decide_every_periods == 0;
-}
-
-std::optional<Action> DecisionCycle::GuardAction(double pmv, uint8_t allowed) const {
-  if (!config_.comfort_guard || std::fabs(pmv) <= config_.comfort_limit) return std::nullopt;
-  const Action toward_comfort = FailsafeAction(pmv);
-  return Allows(allowed, toward_comfort) ? toward_comfort : Action::kKeep;
-}
-
-uint8_t DecisionCycle::PolicyActions(double pmv, LocalSeconds now) const {
-  uint8_t allowed = AllowedActions(config_, setpoint_c_);
-  auto forbid = [&allowed](Action a) { allowed = static_cast<uint8_t>(allowed & ~(1u << static_cast<int>(a))); };
-  if (config_.comfort_guard && std::fabs(pmv) > config_.comfort_limit - config_.guard_band) forbid(AwayFromComfort(pmv));
-  if (now < guard_hold_until_) forbid(guard_away_);
-  return allowed;
-}
-
-Action DecisionCycle::ChooseAction(const learning::QValues& q, double pmv, bool terminal, LocalSeconds now,
-                                   SetpointSource& source) {
-  if (terminal && !config_.comfort_guard) {
-    return FailsafeAction(pmv);
-  }
-  // The guard may take any move within the bounds.
-  if (const auto guard = GuardAction(pmv, AllowedActions(config_, setpoint_c_))) {
-    if (*guard != Action::kKeep) {
-      guard_away_ = AwayFromComfort(pmv);
-      guard_hold_until_ = now + static_cast<int64_t>(config_.guard_hold_periods) * config_.period_s;
-    }
-    return *guard;
-  }
-  const uint8_t allowed = PolicyActions(pmv, now);
-  source = SetpointSource::kPolicy;
-  if (InPriorPeriod(now)) return PriorMove(pmv, now, allowed);
-  if (!PolicyDecidesAt(now)) return Action::kKeep;
-  const Action fallback = config_.prior_is_default ? PriorMove(pmv, now, allowed) : Action::kKeep;
-  return ChooseGreedyOrExplore(q, allowed, fallback, source);
 }
 
 Status DecisionCycle::SetTradeoff(double tradeoff) {
@@ -302,7 +206,7 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   }
   if (manual_setpoint_c) {
     setpoint_c_ = config_.bounds.Clamp(*manual_setpoint_c);
-    pending_ = Pending{now, state, features, Action::kKeep, d.pmv, setpoint_c_, true};
+    pending_ = Pending{now, state, features, Action::kKeep, d.pmv, setpoint_c_, true, SetpointSource::kManual};
     d.setpoint_c = setpoint_c_;
     d.hvac_on = true;
     d.source = SetpointSource::kManual;
@@ -310,10 +214,28 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   }
   if (!occupied) return d;
 
-  SetpointSource source = SetpointSource::kFailsafe;
-  const Action action = ChooseAction(q, d.pmv, terminal, now, source);
+  SelectorInput in;
+  in.q = q;
+  in.state = state;
+  in.pmv = d.pmv;
+  in.setpoint_c = setpoint_c_;
+  in.now = now;
+  in.book_empty = transitions_.empty();
+  if (!transitions_.empty()) in.book_first_time = transitions_.front().step_time;
+  in.terminal = terminal;
+  in.epsilon = epsilon_.epsilon();
+  in.guard_hold_until = guard_hold_until_;
+  in.guard_away = guard_away_;
+  in.response = &response_;
+  const Selection sel = SelectAction(config_, in, rng_);
+  if (sel.guard_started) {
+    guard_hold_until_ = sel.guard_hold_until;
+    guard_away_ = sel.guard_away;
+  }
+  const Action action = sel.action;
+  const SetpointSource source = sel.source;
   setpoint_c_ = ApplyAction(setpoint_c_, action, config_.bounds);
-  pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_};
+  pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_, false, source};
   ++stats_.decisions;
   d.setpoint_c = setpoint_c_;
   d.source = source;
@@ -346,6 +268,7 @@ StateRecord DecisionCycle::SaveState() const {
     r.Put("pending.action", static_cast<int>(pending_->action));
     r.Put("pending.pmv", pending_->pmv);
     r.Put("pending.setpoint_c", pending_->setpoint_c);
+    r.Put("pending.source", static_cast<int>(pending_->source));
   }
   r.Put("cycle.guard_hold_until", static_cast<int64_t>(guard_hold_until_));
   r.Put("cycle.guard_away", static_cast<int>(guard_away_));
@@ -400,6 +323,14 @@ Status DecisionCycle::RestoreState(const StateRecord& r) {
     for (const Status& s : pending_got)
       if (!s.ok()) return s;
     p.time = pending_time;
+    // Records from before sources were kept have none: the rule's.
+    int source = static_cast<int>(SetpointSource::kRule);
+    if (r.Has("pending.source"))
+      if (Status s = r.Get("pending.source", source); !s.ok()) return s;
+    if (source < 0 || source > static_cast<int>(kLastSetpointSource))
+      return Status::Corruption(fmt::format("state: pending.source = {} is no source", source));
+    p.source = static_cast<SetpointSource>(source);
+    p.manual = p.source == SetpointSource::kManual;
   }
   const int64_t book_next = transitions_.empty() ? 1 : transitions_.back().seq + 1;
   if (next_seq != book_next)

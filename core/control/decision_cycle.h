@@ -17,8 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "core/control/action_selector.h"
 #include "core/control/controller_config.h"
 #include "core/control/cost_model.h"
+#include "core/control/response_model.h"
 #include "core/control/retrainer.h"
 #include "core/control/transition.h"
 #include "core/learning/q_model.h"
@@ -37,12 +39,6 @@ struct Observation {
   double mean_radiant_c = std::numeric_limits<double>::quiet_NaN();  // NaN: not measured
   double energy_kwh = 0;      // HVAC electricity since the previous observation
 };
-
-// Wire value = enumerator value (Setpoint.source, AgentStatus.source).
-enum class SetpointSource { kPolicy, kExploration, kFailsafe, kHold, kUnoccupied, kManual };
-// The highest value: what a received or stored source is checked against.
-inline constexpr SetpointSource kLastSetpointSource = SetpointSource::kManual;
-const char* ToString(SetpointSource s);
 
 struct Decision {
   double setpoint_c = 0;
@@ -118,6 +114,7 @@ class DecisionCycle {
   double setpoint_c() const { return setpoint_c_; }
   const std::vector<Transition>& transitions() const { return transitions_; }
   const ControllerConfig& config() const { return config_; }
+  const ResponseModel& response_model() const { return response_; }
 
   // Everything the cycle would otherwise lose in a crash, beside its book and its model: the
   // pending decision, exploration, the random generator, counters, the guard's hold and the
@@ -137,6 +134,7 @@ class DecisionCycle {
     double pmv;
     double setpoint_c;
     bool manual = false;
+    SetpointSource source = SetpointSource::kRule;
   };
 
   DecisionCycle(ControllerConfig config, std::string zone_id, storage::TransitionsBook* book, const Clock* clock,
@@ -152,22 +150,6 @@ class DecisionCycle {
                     const Observation& obs, Decision& d);
   // Refits the model to the whole book; false when there is too little data yet.
   bool Retrain();
-  // This step's move: the failsafe (nfq-paper) or the guard, else the prior or the policy.
-  Action ChooseAction(const learning::QValues& q, double pmv, bool terminal, LocalSeconds now, SetpointSource& source);
-  // The moves the policy and the prior may take: within the bounds, and none away from comfort
-  // near the limit or during the guard's hold.
-  uint8_t PolicyActions(double pmv, LocalSeconds now) const;
-  // `fallback`: the action kept unless another is better by more than switch_margin.
-  Action ChooseGreedyOrExplore(const learning::QValues& q, uint8_t allowed, Action fallback, SetpointSource& source);
-  // The comfort guard's move when |PMV| is past the limit, or nothing when it need not act.
-  std::optional<Action> GuardAction(double pmv, uint8_t allowed) const;
-  // The prior's move toward the trade-off's PMV target.
-  Action PriorMove(double pmv, LocalSeconds now, uint8_t allowed) const;
-  // Whether the book is younger than prior_days (the prior alone decides).
-  bool InPriorPeriod(LocalSeconds now) const;
-  // Whether the policy decides at `now` (every decide_every_periods occupied periods).
-  bool PolicyDecidesAt(LocalSeconds now) const;
-
   ControllerConfig config_;
   std::string zone_id_;
   storage::TransitionsBook* book_;
@@ -192,6 +174,7 @@ class DecisionCycle {
   LocalSeconds guard_hold_until_ = std::numeric_limits<LocalSeconds>::min();
   Action guard_away_ = Action::kKeep;  // the move the guard's hold forbids
   double setpoint_c_;
+  ResponseModel response_;  // refitted with every retrain, on the same transitions
   CycleStats stats_;
 };
 

@@ -28,6 +28,13 @@ ControllerConfig Nfq(double tradeoff) {
   return c;
 }
 
+// The same rules with the network deciding after the prior (the default's network switch on).
+ControllerConfig NfqNetwork(double tradeoff) {
+  ControllerConfig c = PresetConfig(ControllerVariant::kNfqNetwork);
+  c.tradeoff = tradeoff;
+  return c;
+}
+
 TEST(NfqRules, ThePaperVariantIsTheStructsDefaults) {
   const ControllerConfig paper = PresetConfig(ControllerVariant::kNfqPaper), defaults;
   EXPECT_EQ(paper.network, defaults.network);
@@ -45,7 +52,7 @@ TEST(NfqRules, TheGuardStepsTowardComfortAtEveryTradeoff) {
   const Observation hot = At(27, 28);
   Decision d = c.Step(hot);
   EXPECT_GT(d.pmv, 0.75);
-  EXPECT_EQ(d.source, SetpointSource::kFailsafe);
+  EXPECT_EQ(d.source, SetpointSource::kGuard);
   EXPECT_EQ(d.action, Action::kDecrease);
   EXPECT_EQ(c.Step(hot).action, Action::kDecrease);
   // Too cold: up.
@@ -56,7 +63,7 @@ TEST(NfqRules, TheGuardStepsTowardComfortAtEveryTradeoff) {
 
 // After the guard moved down, neither the policy nor the prior may move back up for the hold.
 TEST(NfqRules, AfterTheGuardNoMoveAwayFromComfortDuringTheHold) {
-  ControllerConfig cfg = Nfq(1.0);
+  ControllerConfig cfg = NfqNetwork(1.0);
   cfg.prior_days = 0;                   // the policy decides
   cfg.exploration.initial_epsilon = 1;  // and explores at random, up included
   cfg.exploration.floor = 1;
@@ -79,7 +86,7 @@ TEST(NfqRules, ThePriorWalksTowardComfortInTheFirstDays) {
   EXPECT_GT(cool.pmv, -0.75);
   EXPECT_LT(cool.pmv, -0.15);
   EXPECT_EQ(cool.action, Action::kIncrease);
-  EXPECT_EQ(cool.source, SetpointSource::kPolicy);
+  EXPECT_EQ(cool.source, SetpointSource::kRule);
   const Decision neutral = c.Step(At(22, 22));
   EXPECT_LT(std::fabs(neutral.pmv), 0.15);
   EXPECT_EQ(neutral.action, Action::kKeep);
@@ -87,7 +94,7 @@ TEST(NfqRules, ThePriorWalksTowardComfortInTheFirstDays) {
 
 // After the prior's days, the policy acts only on every decide_every_periods-th period.
 TEST(NfqRules, ThePolicyDecidesEveryFewPeriods) {
-  ControllerConfig cfg = Nfq(0.5);
+  ControllerConfig cfg = NfqNetwork(0.5);
   cfg.prior_days = 0;
   cfg.exploration.initial_epsilon = 1;
   cfg.exploration.floor = 1;  // always explore: any allowed move at a decision

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/control/setpoint_source.h"
 #include "core/learning/q_model.h"
 #include "core/util/clock.h"
 
@@ -27,6 +28,8 @@ struct Transition {
   // The set-point was not the agent's choice (a manual target, or the agent not driving the
   // device): kept for the record and the cost scalers, never learnt from as an action.
   bool manual = false;
+  // Who chose the action (kManual when manual).
+  SetpointSource source = SetpointSource::kRule;
 };
 
 }  // namespace plugtherm::control

@@ -24,6 +24,7 @@ msg::Transition ToMessage(const control::Transition& t) {
   m.terminal(t.terminal);
   m.setpoint_c(t.setpoint_c);
   m.manual(t.manual);
+  m.source(static_cast<uint8_t>(t.source));
   return m;
 }
 
@@ -95,6 +96,8 @@ Result<control::Transition> FromMessage(const msg::Transition& m) {
   if (Status s = CheckZone("transition", m.zone_id()); !s.ok()) return s;
   if (m.action() > 2) return Status::InvalidArgument(fmt::format("transition {} #{}: action {}", m.zone_id(), m.seq(), m.action()));
   if (m.seq() < 1) return Status::InvalidArgument(fmt::format("transition {}: sequence {} < 1", m.zone_id(), m.seq()));
+  if (m.source() > static_cast<uint8_t>(control::kLastSetpointSource))
+    return Status::InvalidArgument(fmt::format("transition {} #{}: source {}", m.zone_id(), m.seq(), m.source()));
   const std::string where = fmt::format("transition {} #{}", m.zone_id(), m.seq());
   if (Status s = CheckRanges({{"seq", D(m.seq()), 1, kLargestSeq},
                               {"step_time_s", D(m.step_time_s()), 0, kLatestTime},
@@ -124,6 +127,7 @@ Result<control::Transition> FromMessage(const msg::Transition& m) {
   t.terminal = m.terminal();
   t.setpoint_c = m.setpoint_c();
   t.manual = m.manual();
+  t.source = static_cast<control::SetpointSource>(m.source());
   return t;
 }
 

@@ -1,6 +1,7 @@
 #include "core/dds/conversions.h"
 
 #include <cmath>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "core/learning/q_model_codec.h"
@@ -20,6 +21,7 @@ control::Transition ATransition() {
   t.pmv = -0.3;
   t.next_pmv = -0.2;
   t.setpoint_c = 22;
+  t.source = control::SetpointSource::kModel;
   return t;
 }
 
@@ -33,7 +35,11 @@ TEST(Conversions, TransitionsRoundTripAndBadOnesAreRefusedByName) {
   ASSERT_TRUE(back.ok()) << back.status().ToString();
   EXPECT_EQ(back->seq, 7);
   EXPECT_EQ(back->setpoint_c, 22);
+  EXPECT_EQ(back->source, control::SetpointSource::kModel);
   msg::Transition m = ToMessage(ATransition());
+  m.source(static_cast<uint8_t>(control::kLastSetpointSource) + 1);
+  ExpectRefused(FromMessage(m).status(), "source");
+  m = ToMessage(ATransition());
   m.pmv(std::nan(""));
   ExpectRefused(FromMessage(m).status(), "pmv = nan");
   m = ToMessage(ATransition());
@@ -113,8 +119,8 @@ TEST(Conversions, ReceivedMessagesMeetTheirRules) {
   sp.setpoint_c(std::nan(""));
   ExpectRefused(CheckReceived(sp), "setpoint_c = nan");
   sp.setpoint_c(22);
-  sp.source(9);
-  ExpectRefused(CheckReceived(sp), "source = 9");
+  sp.source(static_cast<uint8_t>(control::kLastSetpointSource) + 1);
+  ExpectRefused(CheckReceived(sp), fmt::format("source = {}", static_cast<int>(control::kLastSetpointSource) + 1).c_str());
 
   msg::TrainRequest r;
   r.zone_id("zone0");

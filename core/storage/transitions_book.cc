@@ -20,6 +20,7 @@ CREATE TABLE IF NOT EXISTS transitions(
   terminal INTEGER NOT NULL CHECK (terminal IN (0, 1)),
   setpoint_c REAL NOT NULL,
   manual INTEGER NOT NULL DEFAULT 0 CHECK (manual IN (0, 1)),
+  source INTEGER NOT NULL DEFAULT 7 CHECK (source BETWEEN 0 AND 11),
   PRIMARY KEY (zone_id, seq)) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS resume_state(zone_id TEXT PRIMARY KEY, state TEXT NOT NULL) WITHOUT ROWID;
 CREATE TABLE IF NOT EXISTS answers(zone_id TEXT NOT NULL, step INTEGER NOT NULL, answer TEXT NOT NULL,
@@ -28,12 +29,14 @@ CREATE TABLE IF NOT EXISTS answers(zone_id TEXT NOT NULL, step INTEGER NOT NULL,
 
 constexpr const char* kColumns =
     "zone_id, seq, step_time, outdoor_c, solar_w_m2, indoor_rh_pct, indoor_c, action, next_outdoor_c, "
-    "next_solar_w_m2, next_indoor_rh_pct, next_indoor_c, energy_kwh, pmv, next_pmv, terminal, setpoint_c, manual";
+    "next_solar_w_m2, next_indoor_rh_pct, next_indoor_c, energy_kwh, pmv, next_pmv, terminal, setpoint_c, manual, source";
 
-// Version 2 added `manual`; every version-1 transition was the agent's own action.
+// Version 2 added `manual`; every version-1 transition was the agent's own action. Version 3
+// added `source` (control::SetpointSource); an older transition reads as the rule's.
 const StoreSchema kBookSchema{"transitions book", "book_meta", {"transitions", "resume_state", "answers"}, kSchema,
                               kBookSchemaVersion,
-                              {{1, "ALTER TABLE transitions ADD COLUMN manual INTEGER NOT NULL DEFAULT 0 CHECK (manual IN (0, 1));"}}};
+                              {{1, "ALTER TABLE transitions ADD COLUMN manual INTEGER NOT NULL DEFAULT 0 CHECK (manual IN (0, 1));"},
+                               {2, "ALTER TABLE transitions ADD COLUMN source INTEGER NOT NULL DEFAULT 7 CHECK (source BETWEEN 0 AND 11);"}}};
 
 control::Transition ReadRow(sqlite3_stmt* s) {
   control::Transition t;
@@ -49,6 +52,7 @@ control::Transition ReadRow(sqlite3_stmt* s) {
   t.terminal = sqlite3_column_int(s, 15) != 0;
   t.setpoint_c = sqlite3_column_double(s, 16);
   t.manual = sqlite3_column_int(s, 17) != 0;
+  t.source = static_cast<control::SetpointSource>(sqlite3_column_int(s, 18));
   return t;
 }
 
@@ -59,7 +63,7 @@ Result<std::unique_ptr<TransitionsBook>> TransitionsBook::Open(const std::string
   if (!db.ok()) return db.status();
   std::unique_ptr<TransitionsBook> book(new TransitionsBook(std::move(db).value()));
   const std::string sql = fmt::format(
-      "INSERT INTO transitions({}) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?) ON CONFLICT(zone_id, seq) DO NOTHING", kColumns);
+      "INSERT INTO transitions({}) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?) ON CONFLICT(zone_id, seq) DO NOTHING", kColumns);
   book->insert_ = std::make_unique<Statement>(*book->db_, sql, "insert");
   if (Status s = book->insert_->status(); !s.ok()) return s;
   return book;
@@ -83,6 +87,7 @@ Status TransitionsBook::Insert(const control::Transition& t) {
   sqlite3_bind_int(s, 16, t.terminal ? 1 : 0);
   sqlite3_bind_double(s, 17, t.setpoint_c);
   sqlite3_bind_int(s, 18, t.manual ? 1 : 0);
+  sqlite3_bind_int(s, 19, static_cast<int>(t.source));
   if (Status st = insert_->Run(); !st.ok()) {
     const std::string m = fmt::format("{} (zone {} seq {})", st.message(), t.zone_id, t.seq);
     return st.code() == Status::Code::kCorruption ? Status::Corruption(m) : Status::IoError(m);

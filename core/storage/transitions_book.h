@@ -28,7 +28,7 @@
 
 namespace plugtherm::storage {
 
-inline constexpr int kBookSchemaVersion = 2;
+inline constexpr int kBookSchemaVersion = 3;
 
 class TransitionsBook {
  public:

@@ -111,6 +111,20 @@ TEST(TransitionsBook, MarksManualTransitions) {
   EXPECT_FALSE((*all)[1].manual);
 }
 
+TEST(TransitionsBook, KeepsWhoChoseEachAction) {
+  auto book = TransitionsBook::Open(":memory:");
+  ASSERT_TRUE(book.ok());
+  control::Transition a = Make("a", 1), b = Make("a", 2);
+  a.source = control::SetpointSource::kModel;
+  b.source = control::SetpointSource::kNetwork;
+  ASSERT_TRUE((*book)->AppendAll({a, b}).ok());
+  auto all = (*book)->Load("a");
+  ASSERT_TRUE(all.ok());
+  ASSERT_EQ(all->size(), 2u);
+  EXPECT_EQ((*all)[0].source, control::SetpointSource::kModel);
+  EXPECT_EQ((*all)[1].source, control::SetpointSource::kNetwork);
+}
+
 // A book written before `manual` existed opens, keeps its rows (none manual) and takes new ones.
 TEST(TransitionsBook, MigratesAVersion1Book) {
   const std::string path = TempPath("v1");
@@ -143,6 +157,7 @@ INSERT INTO transitions VALUES('a',1,1600,1,2,3,4,2,5,6,7,8,0.25,-0.2,0.8,1,23);
   EXPECT_EQ((*all)[0].energy_kwh, 0.25);
   EXPECT_FALSE((*all)[0].manual);
   EXPECT_TRUE((*all)[1].manual);
+  EXPECT_EQ((*all)[0].source, control::SetpointSource::kRule) << "a row from before sources reads as the rule's";
   std::filesystem::remove(path);
 }
 

@@ -19,7 +19,7 @@ struct CompareArgs {
   std::string season = "both";
   std::string seeds = "1-3";
   std::string json;
-  std::vector<std::string> learning = {"nfq-paper", "nfq"};
+  std::vector<std::string> learning = {"nfq-paper", "pmv-rule", "nfq"};
   int days = 0;
   int threads = 2;
 };
@@ -71,6 +71,9 @@ int RunCompareCommand(const CompareArgs& a) {
   o.learning = a.learning;
   o.nfq = *nfq;
   o.paper = *paper;
+  auto network = inputs->Controller(control::ControllerVariant::kNfqNetwork);
+  if (!network.ok()) return Fail(network.status());
+  o.network = *network;
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { PrintErr("{}\n", line); };
@@ -93,8 +96,8 @@ void RegisterCompareCommand(CLI::App& app) {
   cmd->add_option("--season", args->season, "winter, summer or both")->check(CLI::IsMember({"winter", "summer", "both"}));
   cmd->add_option("--seeds", args->seeds, "seeds: a range 1-5 or a list 1,2,7");
   cmd->add_option("--json", args->json, "every figure, per seed, as JSON");
-  cmd->add_option("--learning", args->learning, "the learning controllers to run (default: nfq-paper nfq)")
-      ->check(CLI::IsMember({"nfq", "nfq-paper"}));
+  cmd->add_option("--learning", args->learning, "the learning controllers to run (default: nfq-paper pmv-rule nfq)")
+      ->check(CLI::IsMember({"nfq", "nfq-paper", "pmv-rule", "nfq-network"}));
   cmd->add_option("--days", args->days, "only the first N days of each season")->check(CLI::Range(1, 92));
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));
   cmd->final_callback([args] { throw CLI::RuntimeError(RunCompareCommand(*args)); });

@@ -13,7 +13,7 @@ Result<ControllerSpec> ParseControllerSpec(const std::string& text) {
   ControllerSpec s;
   s.text = text;
   if (text == "schedule") { s.kind = ControllerSpec::Kind::kSchedule; return s; }
-  if (text == "nfq" || text == "nfq-paper") {
+  if (control::ParseControllerVariant(text).ok()) {
     s.kind = ControllerSpec::Kind::kNfq;
     s.variant = *control::ParseControllerVariant(text);
     return s;
@@ -30,7 +30,7 @@ Result<ControllerSpec> ParseControllerSpec(const std::string& text) {
     }
     return Status::InvalidArgument(fmt::format("controller '{}': the set-point must be a number of C in 10..35", text));
   }
-  return Status::InvalidArgument(fmt::format("unknown controller '{}' (use rbc:C, schedule, nfq, nfq-paper or oracle)", text));
+  return Status::InvalidArgument(fmt::format("unknown controller '{}' (use rbc:C, schedule, nfq, nfq-paper, pmv-rule, nfq-network or oracle)", text));
 }
 
 Result<std::unique_ptr<ZoneController>> MakeController(const ControllerSpec& spec, const control::ControllerConfig& config,

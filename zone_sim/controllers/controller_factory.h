@@ -1,6 +1,8 @@
 // Controllers by name, as the command line gives them: "rbc:C" (fixed set-point C during
 // occupancy), "schedule" (heat to 21 C, cool to 25 C, off when unoccupied), "nfq" (the product's
-// learning controller), "nfq-paper" (the paper's, as published), "oracle".
+// learning controller), "nfq-paper" (the paper's, as published), "pmv-rule" (nfq's rule alone,
+// its ablation), "nfq-network" (nfq with the network deciding, the default before session 7),
+// "oracle".
 #pragma once
 
 #include <memory>

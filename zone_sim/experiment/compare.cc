@@ -50,7 +50,7 @@ Status RunJob(const CompareOptions& o, Job& j) {
   r.days = o.days;
   r.seed = o.seeds[j.seed_index];
   r.controller = *spec;
-  r.config = j.controller == "nfq-paper" ? o.paper : o.nfq;
+  r.config = o.ConfigFor(j.controller);
   r.config.tradeoff = j.tradeoff_index >= 0 ? o.tradeoffs[static_cast<size_t>(j.tradeoff_index)] : 0.5;
   r.config.seed = r.seed;
   r.record_trajectory = true;
@@ -116,7 +116,7 @@ SeedNorms NormsOf(const SeasonRuns& runs, size_t seed, int first_days) {
 ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std::vector<SeedNorms>& norms,
                       const std::string& controller, int t) {
   const double tr = o.tradeoffs[static_cast<size_t>(t)];
-  std::vector<double> j, fj, e, p, over, changes, reversals, retrains;
+  std::vector<double> j, fj, e, p, over, changes, reversals, retrains, learnt, network;
   for (size_t k = 0; k < o.seeds.size(); ++k) {
     const RunResult& r = runs.Get(controller, k, t);
     j.push_back(Objective(tr, r.total.energy_kwh, r.total.mean_abs_pmv, norms[k].season));
@@ -129,6 +129,9 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
     changes.push_back(m.changes_per_day);
     reversals.push_back(m.reversals_per_day);
     retrains.push_back(static_cast<double>(r.total.retrains));
+    const double occupied = static_cast<double>(std::max<int64_t>(r.total.occupied_steps, 1));
+    network.push_back(static_cast<double>(r.total.network_decisions) / occupied);
+    learnt.push_back(static_cast<double>(r.total.network_decisions + r.total.model_decisions) / occupied);
   }
   ControllerRow row;
   row.controller = controller;
@@ -140,6 +143,8 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
   row.changes_per_day = MakeSpread(changes);
   row.reversals_per_day = MakeSpread(reversals);
   row.retrains = MakeSpread(retrains);
+  row.learnt_share = MakeSpread(learnt);
+  row.network_share = MakeSpread(network);
   row.admissible = row.share_over_075.mean <= kAdmissibleShareOver075;
   double e_rbc = 0, p_rbc = 0;
   for (const SeedNorms& n : norms) {

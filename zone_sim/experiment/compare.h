@@ -22,9 +22,18 @@ struct CompareOptions {
   std::vector<Season> seasons = {Season::kWinter, Season::kSummer};
   std::vector<uint64_t> seeds = {1, 2, 3};
   std::vector<double> tradeoffs = {0.0, 0.5, 1.0};
-  std::vector<std::string> learning = {"nfq-paper", "nfq"};  // the learning controllers to run
+  // The learning controllers to run; pmv-rule is nfq's own rule alone (its ablation).
+  std::vector<std::string> learning = {"nfq-paper", "pmv-rule", "nfq"};
   control::ControllerConfig nfq;    // settings of `nfq` (tradeoff and seed are set per run)
   control::ControllerConfig paper;  // settings of `nfq-paper`
+  control::ControllerConfig network;  // settings of `nfq-network`
+  // pmv-rule's settings: always nfq's with the learning off.
+  control::ControllerConfig ConfigFor(const std::string& controller) const {
+    if (controller == "nfq-paper") return paper;
+    if (controller == "pmv-rule") return control::RuleAlone(nfq);
+    if (controller == "nfq-network") return network;
+    return nfq;
+  }
   int days = 0;                     // 0: whole seasons
   int first_days = 7;               // the "first week" window
   int threads = 2;
@@ -40,6 +49,9 @@ struct Spread {
 struct ControllerRow {
   std::string controller;  // rbc:C, schedule, oracle, nfq, nfq-paper
   Spread j, first_days_j, energy_kwh, mean_abs_pmv, share_over_075, changes_per_day, reversals_per_day, retrains;
+  // Shares of the occupied steps whose move the learnt parts chose: the response model or the
+  // network (learnt), the network alone (network).
+  Spread learnt_share, network_share;
   double energy_savings_pct = 0, comfort_savings_pct = 0;  // of the means, against the RBC mean
   double oracle_share = 0;                                  // (1 - J) / (1 - J_oracle), of the means
   bool admissible = false;  // mean share of |PMV| > 0.75 at most 5 %

@@ -27,6 +27,8 @@ nlohmann::json ToJson(const ControllerRow& r) {
           {"setpoint_changes_per_day", ToJson(r.changes_per_day)},
           {"setpoint_reversals_per_day", ToJson(r.reversals_per_day)},
           {"retrains", ToJson(r.retrains)},
+          {"learnt_share", ToJson(r.learnt_share)},
+          {"network_share", ToJson(r.network_share)},
           {"energy_savings_pct", Number(r.energy_savings_pct)},
           {"comfort_savings_pct", Number(r.comfort_savings_pct)},
           {"oracle_share", Number(r.oracle_share)},
@@ -41,6 +43,7 @@ nlohmann::json CompareToJson(const CompareResult& r) {
     nlohmann::json rows = nlohmann::json::array();
     for (const ControllerRow& row : c.rows) rows.push_back(ToJson(row));
     const ControllerRow* nfq = c.Find("nfq");
+    const ControllerRow* rule = c.Find("pmv-rule");
     cells.push_back({{"season", ToString(c.season)},
                      {"tradeoff", c.tradeoff},
                      {"best_fixed", c.best_fixed},
@@ -48,6 +51,7 @@ nlohmann::json CompareToJson(const CompareResult& r) {
                      {"schedule_j", Number(c.schedule_j)},
                      {"oracle_j", Number(c.oracle_j)},
                      {"nfq_j_over_best_fixed", Number(nfq ? nfq->j.mean / c.best_fixed_j : NAN)},
+                     {"nfq_j_over_rule_alone", Number(nfq && rule ? nfq->j.mean / rule->j.mean : NAN)},
                      {"controllers", rows}});
   }
   return {{"seeds", r.seeds}, {"wall_seconds", r.wall_seconds}, {"cells", cells}};
@@ -60,15 +64,21 @@ std::string CompareToMarkdown(const CompareResult& r) {
     out += fmt::format("\n### {} tr={:g}: best admissible fixed {} J {}, schedule {}, oracle {}\n\n",
                        ToString(c.season), c.tradeoff, c.best_fixed.empty() ? "none" : c.best_fixed,
                        FormatFinite(c.best_fixed_j, "{:.3f}"), FormatFinite(c.schedule_j, "{:.3f}"), FormatFinite(c.oracle_j, "{:.3f}"));
-    out += "| controller | J | J / best fixed | first week J | energy kWh | mean abs PMV | abs PMV > 0.75 | changes/day | reversals/day | oracle share |\n";
-    out += "|---|---|---|---|---|---|---|---|---|---|\n";
+    out += "| controller | J | J / best fixed | J / rule alone | first week J | energy kWh | mean abs PMV | abs PMV > 0.75 | "
+           "changes/day | reversals/day | oracle share | learnt / network share |\n";
+    out += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    const ControllerRow* rule = c.Find("pmv-rule");
     for (const ControllerRow& row : c.rows) {
-      out += fmt::format("| {} | {} ({}..{}) | {} | {} | {} | {} | {} % | {} | {} | {} % |\n", row.controller,
+      const bool learning = row.learnt_share.max > 0;
+      out += fmt::format("| {} | {} ({}..{}) | {} | {} | {} | {} | {} | {} % | {} | {} | {} % | {} |\n", row.controller,
                          FormatFinite(row.j.mean, "{:.3f}"), FormatFinite(row.j.min, "{:.3f}"), FormatFinite(row.j.max, "{:.3f}"),
-                         FormatFinite(row.j.mean / c.best_fixed_j, "{:.3f}"), FormatFinite(row.first_days_j.mean, "{:.3f}"),
+                         FormatFinite(row.j.mean / c.best_fixed_j, "{:.3f}"),
+                         FormatFinite(rule ? row.j.mean / rule->j.mean : NAN, "{:.3f}"), FormatFinite(row.first_days_j.mean, "{:.3f}"),
                          FormatFinite(row.energy_kwh.mean, "{:.1f}"), FormatFinite(row.mean_abs_pmv.mean, "{:.3f}"),
                          FormatFinite(100 * row.share_over_075.mean, "{:.1f}"), FormatFinite(row.changes_per_day.mean, "{:.1f}"),
-                         FormatFinite(row.reversals_per_day.mean, "{:.1f}"), FormatFinite(100 * row.oracle_share, "{:.0f}"));
+                         FormatFinite(row.reversals_per_day.mean, "{:.1f}"), FormatFinite(100 * row.oracle_share, "{:.0f}"),
+                         learning ? fmt::format("{:.0f} / {:.0f} %", 100 * row.learnt_share.mean, 100 * row.network_share.mean)
+                                  : std::string("-"));
     }
   }
   return out;

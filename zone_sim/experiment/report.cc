@@ -16,7 +16,10 @@ nlohmann::json ToJson(const Kpis& k) {
           {"occupied_steps", k.occupied_steps},
           {"retrains", k.retrains},
           {"terminal_events", k.terminal_events},
-          {"msatd", k.msatd}};
+          {"msatd", k.msatd},
+          {"network_decisions", k.network_decisions},
+          {"network_departures", k.network_departures},
+          {"model_decisions", k.model_decisions}};
 }
 
 nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {

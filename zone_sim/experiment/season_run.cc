@@ -86,6 +86,9 @@ Kpis Total(const std::vector<ZoneRun>& zones, const building::BuildingSpec& b) {
     t.occupied_steps += z.kpis.occupied_steps;
     t.retrains += z.kpis.retrains;
     t.terminal_events += z.kpis.terminal_events;
+    t.network_decisions += z.kpis.network_decisions;
+    t.network_departures += z.kpis.network_departures;
+    t.model_decisions += z.kpis.model_decisions;
     pmv += z.abs_pmv_sum;
     o5 += static_cast<double>(z.over_05);
     o75 += static_cast<double>(z.over_075);
@@ -205,6 +208,9 @@ class SeasonZones final : public SteppedZones {
     if (warmup) return Status::Ok();
     z.kpis.energy_kwh += r.electricity_kwh;
     if (occupied) AccumulateComfort(z, r, *o_.building, config_.comfort, civil.month, o_.season == Season::kSummer);
+    if (occupied && control::IsNetworkSource(cmd.source)) ++z.kpis.network_decisions;
+    if (occupied && cmd.source == control::SetpointSource::kNetwork) ++z.kpis.network_departures;
+    if (occupied && cmd.source == control::SetpointSource::kModel) ++z.kpis.model_decisions;
     if (i == 0) RecordZone0(s, now, civil, occupied, d, cmd, r);
     return Status::Ok();
   }

@@ -52,6 +52,12 @@ struct Kpis {
   int64_t retrains = 0;
   int64_t terminal_events = 0;
   double msatd = 0;
+  // Occupied steps whose move the network chose (network or network-kept-rule), and those in
+  // which it departed from the rule's move (network).
+  int64_t network_decisions = 0;
+  int64_t network_departures = 0;
+  // Occupied steps decided by the rule on its learnt response model's prediction.
+  int64_t model_decisions = 0;
 };
 
 struct TrajectoryPoint {

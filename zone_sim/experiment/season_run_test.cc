@@ -81,6 +81,38 @@ TEST(SeasonRun, LearningRunIsDeterministicAndSeeded) {
   EXPECT_GT(a.total.retrains, 0);
 }
 
+// The shipped default over four winter weeks at tr = 0 (comfort alone: J is mean |PMV| over
+// the RBCs' mean, so mean |PMV| ranks the runs), against its own rule alone.
+RunResult DefaultRun(control::ControllerConfig config, const std::string& controller) {
+  RunOptions o;
+  o.building = &Athens().building;
+  o.weather = &Athens().weather;
+  o.season = Season::kWinter;
+  o.days = 28;
+  o.seed = 1;
+  o.controller = *controllers::ParseControllerSpec(controller);
+  config.tradeoff = 0;
+  o.config = config;
+  auto r = RunSeason(o);
+  EXPECT_TRUE(r.ok()) << r.status().ToString();
+  return r.ok() ? std::move(r).value() : RunResult{};
+}
+
+TEST(SeasonRun, TheShippedDefaultLearnsBeyondItsRule) {
+  const auto nfq = control::PresetConfig(control::ControllerVariant::kNfq);
+  const RunResult learned = DefaultRun(nfq, "nfq");
+  const RunResult rule = DefaultRun(control::RuleAlone(nfq), "pmv-rule");
+  // The first week is the rule's in both; the three weeks after carry the whole difference.
+  EXPECT_LT(learned.total.mean_abs_pmv, 0.97 * rule.total.mean_abs_pmv)
+      << "default " << learned.total.mean_abs_pmv << " vs its rule alone " << rule.total.mean_abs_pmv;
+  // The same configuration with its learning (the response model) switched off is the rule.
+  control::ControllerConfig off = nfq;
+  off.anticipate = false;
+  const RunResult unlearned = DefaultRun(off, "nfq");
+  EXPECT_EQ(unlearned.total.mean_abs_pmv, rule.total.mean_abs_pmv);
+  EXPECT_EQ(unlearned.total.energy_kwh, rule.total.energy_kwh);
+}
+
 TEST(SeasonRun, SeveralZonesEachWithItsOwnController) {
   const RunResult r = Simulate("nfq", Season::kWinter, 3, 3);
   ASSERT_EQ(r.per_zone.size(), 3u);

@@ -1,0 +1,74 @@
+// The occupied step's choice of move, as a pure function of what the decision cycle knows at
+// that moment: the Q values, PMV, the set-point, the time, the age of the book, the guard's
+// hold and the configuration in; the action and who chose it out. No storage, no model
+// fitting: the learner (DecisionCycle) hands over what it has learnt (Q values, the response
+// model) and keeps the state that outlives a step.
+//
+// The order of the rules, each written once here:
+//   nfq-paper's failsafe after a terminal cost -> the comfort guard past the limit -> the rule
+//   alone while the book is younger than prior_days -> keep between decisions -> exploration ->
+//   the network, departing from the rule's move only by more than switch_margin.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "core/control/controller_config.h"
+#include "core/control/response_model.h"
+#include "core/control/setpoint_source.h"
+#include "core/control/transition.h"
+#include "core/learning/q_model.h"
+#include "core/util/clock.h"
+#include "core/util/random.h"
+
+namespace plugtherm::control {
+
+struct SelectorInput {
+  learning::QValues q{};
+  learning::StateVector state{};  // the sensors' values
+  double pmv = 0;
+  double setpoint_c = 0;
+  LocalSeconds now = 0;
+  // Step time of the book's first transition; nothing when the book is empty.
+  bool book_empty = true;
+  LocalSeconds book_first_time = 0;
+  bool terminal = false;   // the transition just closed was terminal
+  double epsilon = 0;
+  // The guard's hold: until then no move `guard_away`.
+  LocalSeconds guard_hold_until = std::numeric_limits<LocalSeconds>::min();
+  Action guard_away = Action::kKeep;
+  // What the learner has measured of the house's PMV response (may be untrained).
+  const ResponseModel* response = nullptr;
+};
+
+struct Selection {
+  Action action = Action::kKeep;
+  SetpointSource source = SetpointSource::kRule;
+  // The rule's move at this step (what the rule alone would do here).
+  Action rule_action = Action::kKeep;
+  // The guard acted: the new hold.
+  bool guard_started = false;
+  LocalSeconds guard_hold_until = 0;
+  Action guard_away = Action::kKeep;
+};
+
+// One occupied step's move. `rng` is drawn from only when exploration is possible, so that a
+// run is reproducible from the seed.
+Selection SelectAction(const ControllerConfig& config, const SelectorInput& in, Random& rng);
+
+// The rule's move toward the trade-off's PMV target (the prior): target =
+// tr^prior_exponent * (comfort_limit - guard_band) on the cheap side; one step when PMV is more
+// than prior_deadband off. With a trained response model, PMV is the one it predicts for the
+// end of the step under each move, and a move is taken only when it is predicted to land
+// nearer the target than keeping does.
+Action RuleMove(const ControllerConfig& config, const learning::StateVector& state, double pmv, double setpoint_c,
+                LocalSeconds now, uint8_t allowed, const ResponseModel* response);
+
+// The trade-off's PMV target of the rule at `now`.
+double RuleTarget(const ControllerConfig& config, LocalSeconds now);
+
+// The lowest Q among the allowed actions; ties go to the first (keep before a move).
+Action Greedy(const learning::QValues& q, uint8_t allowed);
+inline bool Allows(uint8_t allowed, Action a) { return (allowed >> static_cast<int>(a)) & 1u; }
+
+}  // namespace plugtherm::control
