@@ -29,6 +29,9 @@
 #include "dds/dds.h"
 #include "plugtherm.h"
 
+/* control::kLastSetpointSource (core/control/setpoint_source.h): a C probe cannot include it. */
+#define LAST_SETPOINT_SOURCE 11
+
 #define MAX_STEPS 512
 #define MAX_SAMPLES 64
 
@@ -239,7 +242,7 @@ static void OnSetpoint(const void* p, void* ctx) {
   Edge* e = ctx;
   CHECK(strcmp(sp->zone_id, e->zone) == 0, "a Setpoint of zone '%s' (there is only an agent of %s)", sp->zone_id, e->zone);
   CHECK(sp->step >= 1 && sp->step <= e->step, "Setpoint of step %lld while waiting for %lld", (long long)sp->step, (long long)e->step);
-  CHECK(sp->setpoint_c >= 10.0 && sp->setpoint_c <= 35.0 && sp->source <= 4, "Setpoint %.3f C source %u", sp->setpoint_c, sp->source);
+  CHECK(sp->setpoint_c >= 10.0 && sp->setpoint_c <= 35.0 && sp->source <= LAST_SETPOINT_SOURCE, "Setpoint %.3f C source %u", sp->setpoint_c, sp->source);
   e->setpoint_of[sp->step] = sp->setpoint_c;
   e->setpoint_source_of[sp->step] = sp->source;
   e->have_setpoint[sp->step] = true;
@@ -645,7 +648,7 @@ static void OnHouseSetpoint(const void* p, void* ctx) {
   const int z = HouseZone(h, sp->zone_id);
   HouseStep* at = At(h, z, sp->step);
   ++h->n_setpoints;
-  CHECK(sp->setpoint_c >= 10 && sp->setpoint_c <= 35 && sp->source <= 4, "Setpoint %s step %lld: %g C source %u",
+  CHECK(sp->setpoint_c >= 10 && sp->setpoint_c <= 35 && sp->source <= LAST_SETPOINT_SOURCE, "Setpoint %s step %lld: %g C source %u",
         sp->zone_id, (long long)sp->step, sp->setpoint_c, sp->source);
   /* Writers keep the latest state per zone: a step's state may be overwritten before it reaches
    * us, so a Setpoint may come alone. Its status is then checked against it alone. */
