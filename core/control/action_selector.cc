@@ -83,6 +83,23 @@ Action RuleMove(const ControllerConfig& config, const learning::StateVector& sta
   // The same rule on the PMV predicted for the end of the period, and a move only where it
   // is predicted to land nearer the target than keeping.
   const double keep = Anticipate(config, *response, state, pmv, setpoint_c, Action::kKeep, now);
+  if (config.anticipate_margin > 0) {
+    // A tracker: the move predicted nearest the target, unless it beats keeping by less than
+    // the margin; outside the dead band any gain will do (a house that answers slowly, summer's
+    // small gain, must not be stranded there).
+    const double keep_error = std::fabs(keep - target);
+    Action best = Action::kKeep;
+    double best_error = keep_error > config.prior_deadband ? keep_error : keep_error - config.anticipate_margin;
+    for (Action a : {Action::kIncrease, Action::kDecrease}) {
+      if (!Allows(allowed, a)) continue;
+      const double error = std::fabs(Anticipate(config, *response, state, pmv, setpoint_c, a, now) - target);
+      if (error < best_error) {
+        best = a;
+        best_error = error;
+      }
+    }
+    return best;
+  }
   if (std::fabs(keep - target) <= config.prior_deadband) return Action::kKeep;
   const Action toward = keep < target ? Action::kIncrease : Action::kDecrease;
   if (!Allows(allowed, toward)) return Action::kKeep;

@@ -59,8 +59,9 @@ Selection SelectAction(const ControllerConfig& config, const SelectorInput& in, 
 // The rule's move toward the trade-off's PMV target (the prior): target =
 // tr^prior_exponent * (comfort_limit - guard_band) on the cheap side; one step when PMV is more
 // than prior_deadband off. With a trained response model, PMV is the one it predicts for the
-// end of the step under each move, and a move is taken only when it is predicted to land
-// nearer the target than keeping does.
+// end of the step under each move: with anticipate_margin the move predicted nearest the
+// target, when it beats keeping by more than the margin (by anything outside the dead band);
+// without, the dead band on the predicted PMV, and a move only when predicted to land nearer.
 Action RuleMove(const ControllerConfig& config, const learning::StateVector& state, double pmv, double setpoint_c,
                 LocalSeconds now, uint8_t allowed, const ResponseModel* response);
 

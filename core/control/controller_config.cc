@@ -70,6 +70,7 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   // network is still trained and its Q reported, but does not decide (README: it lost to the
   // rule in 4 of 6 Athens cells, the anticipating rule beats it).
   c.anticipate = true;
+  c.anticipate_margin = 0.05;
   c.network_decides = false;
   return c;
 }
@@ -130,6 +131,7 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
           {"prior_deadband", c.prior_deadband, 0.01, 1},
           {"prior_exponent", c.prior_exponent, 0.1, 10},
           {"anticipate_periods", D(c.anticipate_periods), 1, 12},
+          {"anticipate_margin", c.anticipate_margin, 0, 1},
           {"switch_margin", c.switch_margin, 0, 10},
       });
       !s.ok())

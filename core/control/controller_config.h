@@ -83,6 +83,9 @@ struct ControllerConfig {
   bool anticipate = false;
   // How far ahead it predicts: the move, then the set-point kept for the rest.
   int anticipate_periods = 1;
+  // Above 0: the model's move is the one predicted nearest the target, taken only when it beats
+  // keeping by more than this (PMV); 0: the rule's dead band on the predicted PMV.
+  double anticipate_margin = 0;
   // After prior_days, the network decides (every decide_every_periods periods); false: the
   // rule decides every period (with anticipate, the learnt response model is the learning).
   bool network_decides = true;

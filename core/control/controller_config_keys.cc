@@ -66,6 +66,7 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("prior_exponent", cc.prior_exponent);
   k.Get("anticipate", cc.anticipate);
   k.Get("anticipate_periods", cc.anticipate_periods);
+  k.Get("anticipate_margin", cc.anticipate_margin);
   k.Get("network_decides", cc.network_decides);
   k.Get("rule_between_decisions", cc.rule_between_decisions);
   k.Get("retrain_on_terminal", cc.retrain_on_terminal);

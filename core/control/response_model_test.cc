@@ -89,5 +89,20 @@ TEST(ResponseModel, TheRuleActsOnThePredictedPmv) {
   EXPECT_NE(RuleMove(c, s, -0.2, 22, seven, learning::kAllActions, &m), Action::kIncrease);
 }
 
+// A house that answers slowly (a move gains less than the margin in one period): inside the dead
+// band the tracker keeps, outside it still moves toward the target.
+TEST(ResponseModel, TheTrackerIsNotStrandedOutsideTheDeadBand) {
+  ControllerConfig c = PresetConfig(ControllerVariant::kNfq);
+  c.tradeoff = 0;
+  ASSERT_GT(c.anticipate_margin, 0.04);
+  const auto book = Book(0.04, 0, 10);
+  const ResponseModel m = ResponseModel::Fit(c, book, book.back().seq);
+  ASSERT_TRUE(m.trained());
+  const learning::StateVector s{5, 100, 40, 22};
+  const LocalSeconds noon = FromCivil(2021, 1, 20, 12);
+  EXPECT_EQ(RuleMove(c, s, -0.1, 22, noon, learning::kAllActions, &m), Action::kKeep);
+  EXPECT_EQ(RuleMove(c, s, -0.4, 22, noon, learning::kAllActions, &m), Action::kIncrease);
+}
+
 }  // namespace
 }  // namespace plugtherm::control

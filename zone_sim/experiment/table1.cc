@@ -15,7 +15,7 @@ Table1Run MakeRun(Season s, const std::string& spec, size_t tradeoff_index, std:
 
 std::vector<Table1Run> PlanRuns() {
   std::vector<Table1Run> runs;
-  for (const char* learning : {"nfq-paper", "nfq"})  // the slow learning runs first, so two threads finish together
+  for (const char* learning : {"nfq-paper", "nfq", "pmv-rule"})  // the slow learning runs first, so two threads finish together
     for (Season s : kTable1Seasons)
       for (size_t t = 0; t < kTable1TradeoffCount; ++t)
         runs.push_back(MakeRun(s, learning, t, fmt::format("{} tr={}", learning, kTable1Tradeoffs[t])));
@@ -39,7 +39,9 @@ RunOptions SeasonOptions(const Table1Options& o, const Table1Run& j) {
   ro.days = o.days;
   ro.seed = o.seed;
   ro.controller = j.controller;
-  ro.config = j.controller.variant == control::ControllerVariant::kNfqPaper ? o.paper : o.nfq;
+  ro.config = j.controller.variant == control::ControllerVariant::kNfqPaper ? o.paper
+              : j.controller.variant == control::ControllerVariant::kPmvRule ? control::RuleAlone(o.nfq)
+                                                                              : o.nfq;
   ro.config.tradeoff = j.tradeoff();
   ro.config.seed = o.seed;
   ro.record_trajectory = true;
@@ -85,6 +87,7 @@ SeasonView ViewOf(const std::vector<Table1Run>& runs, Season s) {
   SeasonView v;
   v.nfq.resize(kTable1TradeoffCount);
   v.product.resize(kTable1TradeoffCount);
+  v.rule.resize(kTable1TradeoffCount);
   v.oracle.resize(kTable1TradeoffCount);
   for (const Table1Run& j : runs) {
     if (j.season != s) continue;
@@ -93,7 +96,9 @@ SeasonView ViewOf(const std::vector<Table1Run>& runs, Season s) {
       case controllers::ControllerSpec::Kind::kFixed: v.rbc.push_back(&j); break;
       case controllers::ControllerSpec::Kind::kSchedule: v.schedule = &j; break;
       case controllers::ControllerSpec::Kind::kNfq:
-        (j.controller.variant == control::ControllerVariant::kNfqPaper ? v.nfq : v.product)[tri] = &j;
+        (j.controller.variant == control::ControllerVariant::kNfqPaper  ? v.nfq
+         : j.controller.variant == control::ControllerVariant::kPmvRule ? v.rule
+                                                                         : v.product)[tri] = &j;
         break;
       case controllers::ControllerSpec::Kind::kOracle: v.oracle[tri] = &j; break;
     }

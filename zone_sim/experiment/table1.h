@@ -1,6 +1,7 @@
 // The paper's Table 1 experiment (sections 5-6), pure: options -> runs -> results. For winter
-// and summer it runs the fixed set-points 20..27 C, a scheduled thermostat, the oracle and both
-// learning controllers (nfq-paper, the paper's method as published, and nfq, the product's) at
+// and summer it runs the fixed set-points 20..27 C, a scheduled thermostat, the oracle and the
+// learning controllers (nfq-paper, the paper's method as published; nfq, the product's; and
+// pmv-rule, nfq's rule alone, its ablation) at
 // tr = 0, 0.5, 1, and views each season's runs as savings against the mean of the fixed
 // set-points. It writes no file; table1_report.h turns the runs into the report.
 #pragma once
@@ -62,10 +63,11 @@ Result<std::vector<Table1Run>> RunTable1(const Table1Options& options);
 // Trajectory points per day: RunSeason steps at the controllers' period (it refuses another).
 size_t Table1StepsPerDay(const Table1Options& options);
 
-// One season's runs. nfq: the paper's controller (nfq-paper); product: nfq. Learning runs and
+// One season's runs. nfq: the paper's controller (nfq-paper); product: nfq; rule: pmv-rule (nfq's
+// rule alone). Learning runs and
 // the oracle are indexed like kTable1Tradeoffs. Points into the runs it was made from.
 struct SeasonView {
-  std::vector<const Table1Run*> rbc, nfq, product, oracle;
+  std::vector<const Table1Run*> rbc, nfq, product, rule, oracle;
   const Table1Run* schedule = nullptr;
   double rbc_energy = 0, rbc_pmv = 0;  // means over the fixed set-points
   double EnergySavings(const Table1Run* j) const;

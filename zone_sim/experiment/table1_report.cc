@@ -10,11 +10,11 @@
 namespace plugtherm::sim::experiment {
 namespace {
 
-constexpr const char* kLearningNames[] = {"nfq-paper", "nfq"};
+constexpr const char* kLearningNames[] = {"nfq-paper", "nfq", "pmv-rule"};
 
-// The season's learning runs of the controller named `name` (nfq-paper or nfq).
+// The season's learning runs of the controller named `name` (one of kLearningNames).
 const std::vector<const Table1Run*>& LearningRuns(const SeasonView& v, const std::string& name) {
-  return name == "nfq-paper" ? v.nfq : v.product;
+  return name == "nfq-paper" ? v.nfq : name == "pmv-rule" ? v.rule : v.product;
 }
 
 nlohmann::json WithSavings(const SeasonView& v, const Table1Run* run) {
@@ -56,6 +56,7 @@ nlohmann::json SeasonJson(const std::vector<Table1Run>& runs, Season s) {
     n["paper"] = PaperJson(t, s);
     sj["nfq-paper"][key] = n;
     sj["nfq"][key] = LearningJson(v, v.product[t], t);
+    sj["pmv-rule"][key] = LearningJson(v, v.rule[t], t);
     sj["oracle"][key] = WithSavings(v, v.oracle[t]);
   }
   return sj;
