@@ -108,7 +108,7 @@ void RegisterRunCommand(CLI::App& app) {
   AddScenarioOptions(*cmd, args->scenario);
   cmd->add_option("--season", args->season, "winter (1 Jan - 31 Mar) or summer (1 Jun - 31 Aug)")
       ->check(CLI::IsMember({"winter", "summer"}));
-  cmd->add_option("--controller", args->controller, "rbc:C, schedule, nfq, nfq-paper or oracle")->required();
+  cmd->add_option("--controller", args->controller, "rbc:C, schedule, nfq, nfq-paper, pmv-rule, nfq-network or oracle")->required();
   cmd->add_option("--tradeoff", args->tradeoff, "0 comfort only .. 1 energy only")->check(plugtherm::cli::kFiniteNumber);
   cmd->add_option("--seed", args->seed, "seed of every random choice")->check(plugtherm::cli::kCount);
   cmd->add_option("--zones", args->zones, "zones side by side, each with its own controller")->check(CLI::Range(1, 1024));
