@@ -370,7 +370,8 @@ void EdgeAgent::PublishStatus(const msg::ZoneState& state, const control::Decisi
   s.td_error(d.td_error);
   s.model_version(cycle_->model_version());
   s.last_retrain_time_s(cycle_->last_retrain_time());
-  s.failsafe_active(d.source == control::SetpointSource::kFailsafe);
+  // The comfort guard is nfq's failsafe: both step toward comfort past the limit.
+  s.failsafe_active(d.source == control::SetpointSource::kFailsafe || d.source == control::SetpointSource::kGuard);
   s.holding(d.source == control::SetpointSource::kHold);
   s.trainer_reachable(config_.trainer == TrainerMode::kRemote && trainer_reachable_);
   s.rejected_models(rejected_models_);

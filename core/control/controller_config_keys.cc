@@ -76,6 +76,9 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("mask_bound_actions", cc.mask_bound_actions);
   k.Get("radiant_sensor", cc.radiant_sensor);
   ReadNetworkKeys(k, cc.features, cc.network);
+  // pmv-rule and nfq-network keep their switches whatever the file sets, so that the agent, the
+  // trainer and the simulator, each reading the file its own way, run the same controller.
+  if (IsDerivedFromNfq(cc.variant)) cc = DeriveFromNfq(cc.variant, cc);
 }
 
 Status LoadControllerConfig(const std::string& path, ControllerConfig& config) {

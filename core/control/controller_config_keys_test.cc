@@ -78,6 +78,32 @@ TEST(ControllerConfigKeys, TheControllerKeyPicksThePreset) {
   EXPECT_FALSE(ControllerConfigFor(ControllerVariant::kNfq, Write("controller = \"nfq9\"\n")).ok());
 }
 
+// The derived controllers keep their switches whichever way the file is read: on their own
+// preset (the edge agent and the trainer) or on nfq's (the simulator's ControllerConfigFor).
+TEST(ControllerConfigKeys, DerivedControllersKeepTheirSwitches) {
+  const std::string file = Write("prior_days = 7\nanticipate = true\nnetwork_decides = false\ngamma = 0.8\n");
+  for (ControllerVariant v : {ControllerVariant::kPmvRule, ControllerVariant::kNfqNetwork}) {
+    ControllerConfig agent = PresetConfig(v);
+    ASSERT_TRUE(LoadControllerConfig(file, agent).ok());
+    auto sim = ControllerConfigFor(v, file);
+    ASSERT_TRUE(sim.ok()) << sim.status().ToString();
+    EXPECT_EQ(agent.variant, v);
+    EXPECT_EQ(sim->variant, v);
+    EXPECT_EQ(agent.prior_days, sim->prior_days);
+    EXPECT_EQ(agent.anticipate, sim->anticipate);
+    EXPECT_EQ(agent.network_decides, sim->network_decides);
+    EXPECT_DOUBLE_EQ(agent.nfq.gamma, 0.8);
+    EXPECT_DOUBLE_EQ(sim->nfq.gamma, 0.8);
+  }
+  ControllerConfig rule = PresetConfig(ControllerVariant::kPmvRule);
+  ASSERT_TRUE(LoadControllerConfig(file, rule).ok());
+  EXPECT_EQ(rule.prior_days, kRuleAloneDays);
+  ControllerConfig network = PresetConfig(ControllerVariant::kNfqNetwork);
+  ASSERT_TRUE(LoadControllerConfig(file, network).ok());
+  EXPECT_TRUE(network.network_decides);
+  EXPECT_FALSE(network.anticipate);
+}
+
 TEST(ControllerConfigKeys, SyntaxErrorNamesTheLine) {
   ControllerConfig c;
   auto s = LoadControllerConfig(Write("gamma = 0.9\nweight_decay = = 1\n"), c);

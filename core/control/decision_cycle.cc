@@ -140,7 +140,7 @@ void DecisionCycle::SetModel(learning::QModel model, uint64_t version, int64_t t
 bool DecisionCycle::Retrain() {
   if (static_cast<int>(transitions_.size()) < config_.min_transitions_to_train) return false;
   // The rule alone (pmv-rule) never asks the network; a fit would be work for nothing.
-  if (config_.prior_days >= kRuleAloneDays) return false;
+  if (config_.variant == ControllerVariant::kPmvRule) return false;
   RetrainRequest request;
   request.zone_id = zone_id_;
   request.request_id = ++retrain_requests_;

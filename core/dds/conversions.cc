@@ -90,14 +90,27 @@ Status CheckZone(const char* type, const std::string& zone_id) {
 
 double D(int64_t v) { return static_cast<double>(v); }
 
+// A transition's source is a learning controller's move (never a hold or an unoccupied step,
+// which close no transition, nor a baseline's policy), and manual exactly when marked manual.
+Status CheckTransitionSource(const msg::Transition& m) {
+  const uint8_t v = m.source();
+  const bool known = v <= static_cast<uint8_t>(control::kLastSetpointSource);
+  const auto s = static_cast<control::SetpointSource>(v);
+  const bool possible = known && s != control::SetpointSource::kHold && s != control::SetpointSource::kUnoccupied &&
+                        s != control::SetpointSource::kPolicy;
+  if (!possible || m.manual() != (s == control::SetpointSource::kManual))
+    return Status::InvalidArgument(
+        fmt::format("transition {} #{}: source {} with manual {}", m.zone_id(), m.seq(), v, m.manual() ? 1 : 0));
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<control::Transition> FromMessage(const msg::Transition& m) {
   if (Status s = CheckZone("transition", m.zone_id()); !s.ok()) return s;
   if (m.action() > 2) return Status::InvalidArgument(fmt::format("transition {} #{}: action {}", m.zone_id(), m.seq(), m.action()));
   if (m.seq() < 1) return Status::InvalidArgument(fmt::format("transition {}: sequence {} < 1", m.zone_id(), m.seq()));
-  if (m.source() > static_cast<uint8_t>(control::kLastSetpointSource))
-    return Status::InvalidArgument(fmt::format("transition {} #{}: source {}", m.zone_id(), m.seq(), m.source()));
+  if (Status s = CheckTransitionSource(m); !s.ok()) return s;
   const std::string where = fmt::format("transition {} #{}", m.zone_id(), m.seq());
   if (Status s = CheckRanges({{"seq", D(m.seq()), 1, kLargestSeq},
                               {"step_time_s", D(m.step_time_s()), 0, kLatestTime},

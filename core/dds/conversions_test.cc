@@ -40,6 +40,12 @@ TEST(Conversions, TransitionsRoundTripAndBadOnesAreRefusedByName) {
   m.source(static_cast<uint8_t>(control::kLastSetpointSource) + 1);
   ExpectRefused(FromMessage(m).status(), "source");
   m = ToMessage(ATransition());
+  m.manual(true);  // a manual transition says so in its source too
+  ExpectRefused(FromMessage(m).status(), "source 11 with manual 1");
+  m = ToMessage(ATransition());
+  m.source(static_cast<uint8_t>(control::SetpointSource::kHold));
+  ExpectRefused(FromMessage(m).status(), "source 3");
+  m = ToMessage(ATransition());
   m.pmv(std::nan(""));
   ExpectRefused(FromMessage(m).status(), "pmv = nan");
   m = ToMessage(ATransition());
