@@ -31,6 +31,7 @@
 
 /* control::kLastSetpointSource (core/control/setpoint_source.h): a C probe cannot include it. */
 #define LAST_SETPOINT_SOURCE 11
+#define SOURCE_RULE 7 /* control::SetpointSource::kRule: a transition's source must be a learning move */
 
 #define MAX_STEPS 512
 #define MAX_SAMPLES 64
@@ -512,6 +513,7 @@ static plugtherm_msg_Transition TransitionOf(const char* zone, int64_t seq, int 
   m.pmv = -0.5 + 0.125 * (double)(seq % 8);
   m.next_pmv = -0.5 + 0.125 * (double)((seq + 1) % 8);
   m.setpoint_c = 21.0;
+  m.source = SOURCE_RULE;
   return m;
 }
 
