@@ -92,19 +92,6 @@ Status LoadControllerConfig(const std::string& path, ControllerConfig& config) {
 }
 
 Result<ControllerConfig> ControllerConfigFor(ControllerVariant variant, const std::string& path) {
-  // The rule alone is the default's configuration, whatever the file tunes, with the learning off.
-  if (IsDerivedFromNfq(variant)) {
-    ControllerConfig config = PresetConfig(ControllerVariant::kNfq);
-    if (!path.empty())
-      if (Status s = LoadControllerConfig(path, config); !s.ok()) return s;
-    if (config.variant == ControllerVariant::kNfqPaper)
-      return Status::InvalidArgument(
-          fmt::format("{}: key controller is 'nfq-paper' but '{}' was asked for", path, ToString(variant)));
-    if (config.variant != ControllerVariant::kNfq && config.variant != variant)
-      return Status::InvalidArgument(fmt::format("{}: key controller is '{}' but '{}' was asked for", path,
-                                                 ToString(config.variant), ToString(variant)));
-    return DeriveFromNfq(variant, config);
-  }
   ControllerConfig config = PresetConfig(variant);
   if (path.empty()) return config;
   if (Status s = LoadControllerConfig(path, config); !s.ok()) return s;

@@ -104,8 +104,8 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   t.next_pmv = next_pmv;
   t.terminal = IsTerminal(p.pmv, next_pmv, config_.comfort_limit);
   t.setpoint_c = p.setpoint_c;
-  t.manual = p.manual;
-  t.source = p.manual ? SetpointSource::kManual : p.source;
+  t.manual = p.manual();
+  t.source = p.source;
 
   cost_.Observe(t.energy_kwh, std::fabs(t.next_pmv));
   transitions_.push_back(t);
@@ -206,7 +206,7 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   }
   if (manual_setpoint_c) {
     setpoint_c_ = config_.bounds.Clamp(*manual_setpoint_c);
-    pending_ = Pending{now, state, features, Action::kKeep, d.pmv, setpoint_c_, true, SetpointSource::kManual};
+    pending_ = Pending{now, state, features, Action::kKeep, d.pmv, setpoint_c_, SetpointSource::kManual};
     d.setpoint_c = setpoint_c_;
     d.hvac_on = true;
     d.source = SetpointSource::kManual;
@@ -235,7 +235,7 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   const Action action = sel.action;
   const SetpointSource source = sel.source;
   setpoint_c_ = ApplyAction(setpoint_c_, action, config_.bounds);
-  pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_, false, source};
+  pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_, source};
   ++stats_.decisions;
   d.setpoint_c = setpoint_c_;
   d.source = source;
@@ -330,7 +330,6 @@ Status DecisionCycle::RestoreState(const StateRecord& r) {
     if (source < 0 || source > static_cast<int>(kLastSetpointSource))
       return Status::Corruption(fmt::format("state: pending.source = {} is no source", source));
     p.source = static_cast<SetpointSource>(source);
-    p.manual = p.source == SetpointSource::kManual;
   }
   const int64_t book_next = transitions_.empty() ? 1 : transitions_.back().seq + 1;
   if (next_seq != book_next)

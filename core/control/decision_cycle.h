@@ -133,8 +133,8 @@ class DecisionCycle {
     Action action;
     double pmv;
     double setpoint_c;
-    bool manual = false;
-    SetpointSource source = SetpointSource::kRule;
+    SetpointSource source;  // kManual: the set-point was a person's
+    bool manual() const { return source == SetpointSource::kManual; }
   };
 
   DecisionCycle(ControllerConfig config, std::string zone_id, storage::TransitionsBook* book, const Clock* clock,

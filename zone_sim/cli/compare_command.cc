@@ -71,9 +71,6 @@ int RunCompareCommand(const CompareArgs& a) {
   o.learning = a.learning;
   o.nfq = *nfq;
   o.paper = *paper;
-  auto network = inputs->Controller(control::ControllerVariant::kNfqNetwork);
-  if (!network.ok()) return Fail(network.status());
-  o.network = *network;
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { PrintErr("{}\n", line); };

@@ -26,13 +26,11 @@ struct CompareOptions {
   std::vector<std::string> learning = {"nfq-paper", "pmv-rule", "nfq"};
   control::ControllerConfig nfq;    // settings of `nfq` (tradeoff and seed are set per run)
   control::ControllerConfig paper;  // settings of `nfq-paper`
-  control::ControllerConfig network;  // settings of `nfq-network`
-  // pmv-rule's settings: always nfq's with the learning off.
+  // A learning controller's settings: pmv-rule and nfq-network are nfq's with their switches.
   control::ControllerConfig ConfigFor(const std::string& controller) const {
     if (controller == "nfq-paper") return paper;
-    if (controller == "pmv-rule") return control::RuleAlone(nfq);
-    if (controller == "nfq-network") return network;
-    return nfq;
+    const auto v = control::ParseControllerVariant(controller);
+    return v.ok() && control::IsDerivedFromNfq(*v) ? control::DeriveFromNfq(*v, nfq) : nfq;
   }
   int days = 0;                     // 0: whole seasons
   int first_days = 7;               // the "first week" window

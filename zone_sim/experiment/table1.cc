@@ -39,9 +39,10 @@ RunOptions SeasonOptions(const Table1Options& o, const Table1Run& j) {
   ro.days = o.days;
   ro.seed = o.seed;
   ro.controller = j.controller;
-  ro.config = j.controller.variant == control::ControllerVariant::kNfqPaper ? o.paper
-              : j.controller.variant == control::ControllerVariant::kPmvRule ? control::RuleAlone(o.nfq)
-                                                                              : o.nfq;
+  const control::ControllerVariant v = j.controller.variant;
+  ro.config = v == control::ControllerVariant::kNfqPaper ? o.paper
+              : control::IsDerivedFromNfq(v)            ? control::DeriveFromNfq(v, o.nfq)
+                                                        : o.nfq;
   ro.config.tradeoff = j.tradeoff();
   ro.config.seed = o.seed;
   ro.record_trajectory = true;
