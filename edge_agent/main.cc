@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   using plugtherm::cli::kCount;
   using plugtherm::cli::kFiniteNumber;
   app.add_option("--controller", variant, "learning controller: nfq (default), nfq-paper, pmv-rule or nfq-network; the file's keys apply on top")
-      ->check(CLI::IsMember({"nfq", "nfq-paper", "pmv-rule", "nfq-network"}));
+      ->check(plugtherm::cli::kControllerName);
   app.add_option("--zone", zone, "zone id (key zone_id)");
   app.add_option("--domain", domain, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(plugtherm::dds::kDomainIdFlag);
   app.add_option("--profile", profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <fmt/format.h>
 
+#include "core/util/cli_values.h"
 #include "core/control/controller_config_keys.h"
 #include "core/dds/domain_flag.h"
 #include "trainer_service/trainer_service.h"
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
   app.add_flag("--exit-with-parent", config.exit_with_parent, "stop when the parent process is gone (plugtherm-sim uses it)");
   std::string controller_config, variant = "nfq";
   app.add_option("--controller", variant, "the agents' learning controller: nfq, nfq-paper, pmv-rule or nfq-network")
-      ->check(CLI::IsMember({"nfq", "nfq-paper", "pmv-rule", "nfq-network"}));
+      ->check(plugtherm::cli::kControllerName);
   app.add_option("--controller-config", controller_config,
                  "TOML of controller keys (network and NFQ); they must match the agents' (plugtherm-sim passes the same file)");
   try {

@@ -11,6 +11,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "core/control/controller_config.h"
+
 namespace plugtherm::cli {
 
 // A finite decimal number ("21.5", "-3", "1e-2"); not "", "nan", "inf" or "0x10".
@@ -34,5 +36,13 @@ inline const CLI::Validator kCount(
       return {};
     },
     "COUNT", "whole number");
+
+// A learning controller's name, by the one rule that parses it (control::ParseControllerVariant).
+inline const CLI::Validator kControllerName(
+    [](std::string& text) -> std::string {
+      auto v = control::ParseControllerVariant(text);
+      return v.ok() ? std::string() : v.status().message();
+    },
+    "CONTROLLER", "learning controller");
 
 }  // namespace plugtherm::cli

@@ -9,6 +9,7 @@
 #include "zone_sim/experiment/compare.h"
 #include "zone_sim/experiment/compare_report.h"
 #include "zone_sim/experiment/report.h"
+#include "core/util/cli_values.h"
 #include "core/util/console.h"
 
 namespace plugtherm::sim::cli {
@@ -94,7 +95,7 @@ void RegisterCompareCommand(CLI::App& app) {
   cmd->add_option("--seeds", args->seeds, "seeds: a range 1-5 or a list 1,2,7");
   cmd->add_option("--json", args->json, "every figure, per seed, as JSON");
   cmd->add_option("--learning", args->learning, "the learning controllers to run (default: nfq-paper pmv-rule nfq)")
-      ->check(CLI::IsMember({"nfq", "nfq-paper", "pmv-rule", "nfq-network"}));
+      ->check(plugtherm::cli::kControllerName);
   cmd->add_option("--days", args->days, "only the first N days of each season")->check(CLI::Range(1, 92));
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));
   cmd->final_callback([args] { throw CLI::RuntimeError(RunCompareCommand(*args)); });
