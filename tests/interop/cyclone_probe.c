@@ -112,14 +112,21 @@ static int32_t MatchedWriters(dds_entity_t r) {
   return dds_get_subscription_matched_status(r, &st) == 0 ? (int32_t)st.current_count : 0;
 }
 
-/* Waits until `e` has matched a plugtherm endpoint: the discovery across vendors under test. */
-static void WaitForMatch(dds_entity_t e, int32_t (*matched)(dds_entity_t), const char* what, double seconds) {
+/* Waits until `e` has matched `count` plugtherm endpoints: the discovery across vendors under test.
+ * A volatile or short exchange is lost to an endpoint that matches after it, so every endpoint the
+ * checks read from must be matched before the first write. */
+static void WaitForMatches(dds_entity_t e, int32_t (*matched)(dds_entity_t), const char* what, int32_t count,
+                           double seconds) {
   const dds_time_t deadline = Now() + (dds_duration_t)(seconds * 1e9);
-  while (matched(e) == 0) {
-    CHECK(Now() < deadline, "no plugtherm %s of %s matched within %.0f s", matched == MatchedReaders ? "reader" : "writer",
-          what, seconds);
+  while (matched(e) < count) {
+    CHECK(Now() < deadline, "%d of %d plugtherm %ss of %s matched within %.0f s", (int)matched(e), (int)count,
+          matched == MatchedReaders ? "reader" : "writer", what, seconds);
     dds_sleepfor(DDS_MSECS(10));
   }
+}
+
+static void WaitForMatch(dds_entity_t e, int32_t (*matched)(dds_entity_t), const char* what, double seconds) {
+  WaitForMatches(e, matched, what, 1, seconds);
 }
 
 /* Takes every waiting valid sample of `r` and hands each to `fn`. */
@@ -389,7 +396,8 @@ static bool EdgeDone(const Edge* e) {
          s->model_version >= e->answered_version && s->rejected_readings == 1 && e->resent >= 2;
 }
 
-static int RunEdge(Node* n, const char* zone, const char* other) {
+/* `state_readers`: the plugtherm readers of zone_state to wait for (the agent and any echo beside it). */
+static int RunEdge(Node* n, const char* zone, const char* other, int32_t state_readers) {
   static Edge e;
   e.zone = zone;
   e.other = other;
@@ -401,7 +409,7 @@ static int RunEdge(Node* n, const char* zone, const char* other) {
   e.statuses = Reader(n, &plugtherm_msg_AgentStatus_desc, "plugtherm/agent_status", kLatched);
   e.transitions = Reader(n, &plugtherm_msg_Transition_desc, "plugtherm/transition", kTrainingData);
   e.requests = Reader(n, &plugtherm_msg_TrainRequest_desc, "plugtherm/train_request", kRequest);
-  WaitForMatch(e.states, MatchedReaders, "plugtherm/zone_state", 30);
+  WaitForMatches(e.states, MatchedReaders, "plugtherm/zone_state", state_readers, 30);
   WaitForMatch(e.marks, MatchedReaders, "plugtherm/book_watermark", 30);
   WaitForMatch(e.refusals, MatchedReaders, "plugtherm/train_refusal", 30);  /* volatile: lost if unmatched */
   WaitForMatch(e.models, MatchedReaders, "plugtherm/model_update", 30);
@@ -705,7 +713,7 @@ static int RunHouse(Node* n, double seconds, char* const* zones, int count) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    fprintf(stderr, "usage: %s edge DOMAIN ZONE OTHER_ZONE | trainer DOMAIN ZONE OTHER_ZONE WIDTHS | house DOMAIN SECONDS ZONE...\n",
+    fprintf(stderr, "usage: %s edge DOMAIN ZONE OTHER_ZONE [STATE_READERS] | trainer DOMAIN ZONE OTHER_ZONE WIDTHS | house DOMAIN SECONDS ZONE...\n",
             argv[0]);
     return 2;
   }
@@ -717,7 +725,15 @@ int main(int argc, char** argv) {
   }
   Node n = {Ok(dds_create_participant((dds_domainid_t)domain, NULL, NULL), "participant")};
   int rc = 2;
-  if (strcmp(argv[1], "edge") == 0 && argc == 5) rc = RunEdge(&n, argv[3], argv[4]);
+  if (strcmp(argv[1], "edge") == 0 && (argc == 5 || argc == 6)) {
+    const long readers = argc == 6 ? strtol(argv[5], &end, 10) : 1;
+    if (argc == 6 && (*end != '\0' || readers < 1 || readers > 64)) {
+      fprintf(stderr, "cyclone_probe: STATE_READERS '%s': an integer 1..64\n", argv[5]);
+      rc = 2;
+    } else {
+      rc = RunEdge(&n, argv[3], argv[4], (int32_t)readers);
+    }
+  }
   else if (strcmp(argv[1], "trainer") == 0 && argc == 6) rc = RunTrainer(&n, argv[3], argv[4], argv[5]);
   else if (strcmp(argv[1], "house") == 0 && argc >= 5) rc = RunHouse(&n, atof(argv[3]), argv + 4, argc - 4);
   else fprintf(stderr, "cyclone_probe: unknown mode or arguments\n");

@@ -26,7 +26,8 @@ case $MODE in
       2> "$OUT/edge.log" & pids+=($!)
     "$DASH" --domain "$DOMAIN" echo zone_state --zone cy-a --json > "$OUT/filtered.jsonl" 2> "$OUT/dash_filtered.log" & pids+=($!)
     "$DASH" --domain "$DOMAIN" echo zone_state --json > "$OUT/all.jsonl" 2> "$OUT/dash_all.log" & pids+=($!)
-    "$PROBE" edge "$DOMAIN" cy-a cy-b > "$OUT/probe.log" 2>&1 || fail "the Cyclone probe"
+    # 3 readers of zone_state: the agent and both echoes, matched before Cyclone writes its first state.
+    "$PROBE" edge "$DOMAIN" cy-a cy-b 3 > "$OUT/probe.log" 2>&1 || fail "the Cyclone probe"
     cat "$OUT/probe.log"
     # The agent's content-filtered reader (zone_id = 'cy-a') is what plugtherm-dash --zone uses:
     # Cyclone does not filter at the writer, so this is Fast DDS filtering another vendor's samples.
