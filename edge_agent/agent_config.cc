@@ -158,6 +158,7 @@ Status ReadSetpointKeys(const toml::table& t, const std::string& path, HomeConfi
     TomlKeys ek(*e, path, "setpoint.exec");
     if (Status s = ReadStrings(*e, ek, path, "setpoint.exec", "command", h.exec_command); !s.ok()) return s;
     if (h.exec_command.empty()) return Status::InvalidArgument(fmt::format("{}: setpoint.exec.command is required", path));
+    ek.Number("timeout_s", h.exec_timeout_s, 1, 3600);
     if (Status s = ek.Finish(); !s.ok()) return s;
     if (h.exec_command.front().empty() || h.exec_command.front()[0] != '/')
       return Status::InvalidArgument(fmt::format("{}: key setpoint.exec.command: the program must be an absolute path (it is run without a shell)", path));

@@ -9,6 +9,7 @@
 #include "core/util/status.h"
 #include "core/util/toml_keys.h"
 #include "edge_agent/home_assistant/discovery.h"
+#include "edge_agent/outputs/setpoint_sink.h"
 #include "edge_agent/sources/source_config.h"
 
 namespace plugtherm::edge {
@@ -33,6 +34,7 @@ struct HomeConfig {
   std::string setpoint_payload = "{setpoint}";
   bool setpoint_retain = false;
   std::vector<std::string> exec_command;  // [setpoint.exec]; empty: none
+  double exec_timeout_s = kDefaultExecTimeoutS;  // [setpoint.exec] timeout_s: a longer run is killed
   bool home_assistant = false;    // [home_assistant] present (needs [mqtt])
   HomeAssistantConfig ha;
 };

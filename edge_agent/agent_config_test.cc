@@ -113,6 +113,7 @@ TEST(AgentConfig, HomeValuesAreCheckedAndNamed) {
       {"[setpoint.mqtt]\ntopic = \"t\"\npayload = \"{temp}\"\n", "unknown placeholder {temp}"},
       {"[setpoint.exec]\ncommand = [\"relay\", \"{setpoint}\"]\n", "absolute path"},
       {"[setpoint.exec]\ncommand = []\n", "non-empty array of strings"},
+      {"[setpoint.exec]\ncommand = [\"/bin/relay\"]\ntimeout_s = 0\n", "setpoint.exec.timeout_s = 0 is outside 1..3600"},
       {"[home_assistant.presets]\nnone = 0.5\n", "'none' is Home Assistant's own"},
       {"[home_assistant.presets]\neco = 1.5\n", "home_assistant.presets.eco"},
       {"[home_assistant]\nmanual_hold_hours = 0\n", "home_assistant.manual_hold_hours"},

@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sys/stat.h>
 
 #include "core/dds/mqtt_house_json.h"
+#include "edge_agent/home_assistant/hvac_action.h"
 #include "plugtherm/version.h"
 
 namespace plugtherm::edge {
@@ -22,6 +24,12 @@ nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 Result<std::string> ReadPassword(const std::string& file) {
   if (file.empty()) return std::string();
+  struct stat st {};
+  if (stat(file.c_str(), &st) != 0) return Status::IoError(fmt::format("mqtt password_file {}: cannot read", file));
+  // A secret anyone on the machine can read is no secret: refused, not silently used.
+  if (st.st_mode & S_IRWXO)
+    return Status::InvalidArgument(fmt::format("mqtt password_file {}: mode {:04o} lets others read it (chmod o-rwx, e.g. 0600 or 0640)",
+                                               file, st.st_mode & 07777));
   std::ifstream in(file);
   std::string line;
   if (!in || !std::getline(in, line)) return Status::IoError(fmt::format("mqtt password_file {}: cannot read", file));
@@ -69,7 +77,7 @@ Result<std::unique_ptr<HomeLink>> HomeLink::Create(const AgentConfig& config, Lo
         (void)link->client_->Subscribe(*t);
     if (!h.setpoint_topic.empty()) link->sinks_.push_back(MakeMqttSink(link->client_.get(), h.setpoint_topic, h.setpoint_payload, h.setpoint_retain));
   }
-  if (!h.exec_command.empty()) link->sinks_.push_back(MakeExecSink(h.exec_command));
+  if (!h.exec_command.empty()) link->sinks_.push_back(MakeExecSink(h.exec_command, h.exec_timeout_s));
   if (h.home_assistant) link->RestoreSettings();
   return link;
 }
@@ -104,6 +112,7 @@ void HomeLink::SaveSettings() {
 
 void HomeLink::Poll(int64_t wall_s, LocalSeconds local_now, control::DecisionCycle& cycle) {
   if (!tradeoff_applied_) tradeoff_applied_ = cycle.SetTradeoff(tradeoff_).ok();
+  for (auto& sink : sinks_) sink->Poll();
   if (!client_) return;
   mqtt::Event e;
   while (client_->Take(e)) {
@@ -159,12 +168,9 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
   Status refused;
   if (e.topic == topics_.mode_set) {
     auto mode = ParseMode(e.payload);
-    if (mode.ok()) {
-      mode_ = *mode;
-      manual_c_.reset();  // "auto" hands the zone back to learning, "off" to the person
-      log_(fmt::format("home assistant: mode {}", ToString(mode_)));
-      PublishRetained(topics_.mode, ToString(mode_));
-    }
+    if (mode.ok() && *mode != mode_) SetMode(*mode, local_now);
+    // The same mode again (Home Assistant's turn-on resends "auto") changes nothing: a manual
+    // target set a minute before stays.
     refused = mode.status();
   } else if (e.topic == topics_.target_set) {
     auto target = ParseTargetTemperature(e.payload, bounds);
@@ -173,16 +179,16 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
       manual_until_ = ManualTargetEnd(local_now, config_.home.ha.manual_hold_hours, config_.controller);
       log_(fmt::format("home assistant: manual target {:.1f} C for {} s", *target, manual_until_ - local_now));
       PublishRetained(topics_.target, fmt::format("{:.1f}", *target));
-      if (mode_ == HvacMode::kAuto) SendSetpoint({*target, true, last_step_, static_cast<uint8_t>(control::SetpointSource::kManual)});  // a person expects it now, not next period
+      if (mode_ == HvacMode::kAuto) SendSetpoint(Command(*target, true, last_step_, control::SetpointSource::kManual, local_now));  // a person expects it now, not next period
     }
     refused = target.status();
   } else if (e.topic == topics_.preset_set) {
-    auto preset = ParsePreset(e.payload, config_.home.ha.presets);
+    auto preset = ParsePreset(e.payload, config_.home.ha.presets, config_.controller.tradeoff);
     if (preset.ok()) {
       if (Status s = cycle.SetTradeoff(preset->tradeoff); s.ok()) {
         tradeoff_ = preset->tradeoff;
         log_(fmt::format("home assistant: preset {} (trade-off {})", preset->name, preset->tradeoff));
-        PublishRetained(topics_.preset, preset->name);
+        PublishRetained(topics_.preset, PresetName(tradeoff_));
       }
     }
     refused = preset.status();
@@ -209,7 +215,28 @@ bool HomeLink::StepDue(int64_t wall_s) {
   return true;
 }
 
+void HomeLink::SetMode(HvacMode mode, LocalSeconds local_now) {
+  mode_ = mode;
+  // Off hands the zone to the person: a target set before it is dropped; one set while off
+  // is kept for when it is turned on.
+  if (mode_ == HvacMode::kOff) manual_c_.reset();
+  log_(fmt::format("home assistant: mode {}", ToString(mode_)));
+  PublishRetained(topics_.mode, ToString(mode_));
+  if (mode_ != HvacMode::kOff) return;
+  // Home Assistant's Off means the device is off, now: not at the next decision.
+  const SetpointCommand off = Command(last_setpoint_c_, false, last_step_, control::SetpointSource::kManual, local_now);
+  SendSetpoint(off);
+  PublishRetained(topics_.action, HvacAction(off, last_indoor_c_));
+}
+
+SetpointCommand HomeLink::Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,
+                                  LocalSeconds local_now) const {
+  return {setpoint_c, hvac_on, step, static_cast<uint8_t>(source),
+          config_.controller.comfort.IsSummer(ToCivil(local_now).month)};
+}
+
 control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control::Observation& obs, LocalSeconds local_now) {
+  last_local_ = local_now;
   if (manual_c_ && local_now >= manual_until_) {
     log_(fmt::format("manual target {:.1f} C ended; learning resumes", *manual_c_));
     manual_c_.reset();
@@ -242,13 +269,18 @@ void HomeLink::PublishRetained(const std::string& topic, const std::string& payl
 std::string HomeLink::PresetName(double tradeoff) const {
   for (const Preset& p : config_.home.ha.presets)
     if (p.tradeoff == tradeoff) return p.name;
-  return "None";  // Home Assistant's "no preset"
+  return kNoPreset;
 }
 
 void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
   // Every step, a hold too (the set-point kept): a house in lockstep waits for each answer.
   last_step_ = s.step();
-  if (mode_ == HvacMode::kAuto) SendSetpoint({d.setpoint_c, d.hvac_on, s.step(), static_cast<uint8_t>(d.source)});
+  last_setpoint_c_ = d.setpoint_c;
+  last_indoor_c_ = s.indoor_c();
+  // Off is sent every step too (d.hvac_on is false then): a device that missed it, or a hook
+  // restarted with the agent, is switched off all the same.
+  const SetpointCommand command = Command(d.setpoint_c, d.hvac_on, s.step(), d.source, last_local_);
+  SendSetpoint(command);
   if (!client_) return;
   nlohmann::json j = {{"indoor_c", Num(s.indoor_c())},
                       {"indoor_rh_pct", Num(s.indoor_rh_pct())},
@@ -274,6 +306,7 @@ void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
   PublishRetained(topics_.state, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   if (!config_.home.home_assistant) return;
   PublishRetained(topics_.target, fmt::format("{:.1f}", d.setpoint_c));
+  PublishRetained(topics_.action, HvacAction(command, s.indoor_c()));
   if (std::isfinite(s.indoor_c())) PublishRetained(topics_.current_c, fmt::format("{:.2f}", s.indoor_c()));
   if (std::isfinite(s.indoor_rh_pct())) PublishRetained(topics_.current_rh, fmt::format("{:.1f}", s.indoor_rh_pct()));
 }

@@ -3,13 +3,15 @@
 // Everything runs on the agent's loop: MQTT events are taken from the client's queue in Poll.
 //
 // The agent's hooks: Poll in its loop; FillReadings and Decide where a step happens; Publish
-// after each decision. Commands change what Decide does: mode off (the agent stops driving the
-// device and keeps recording: manual steps at the held set-point), a manual target (wins until
-// ManualTargetEnd, then learning resumes), a preset (a new trade-off, applied to the cycle).
+// after each decision. Commands change what Decide does: mode off (the device is switched off at
+// once and at every step; the agent keeps recording: manual steps at the held set-point), a
+// manual target (wins until ManualTargetEnd, then learning resumes), a preset (a new trade-off,
+// applied to the cycle; Home Assistant's "none": the configured one).
 #pragma once
 
 #include <deque>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -57,6 +59,9 @@ class HomeLink {
   void OnConnected();
   void OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds local_now, control::DecisionCycle& cycle);
   void Refuse(const std::string& topic, const Status& why);
+  void SetMode(HvacMode mode, LocalSeconds local_now);
+  SetpointCommand Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,
+                          LocalSeconds local_now) const;
   void SendSetpoint(const SetpointCommand& c);
   void PublishRetained(const std::string& topic, const std::string& payload);
   std::string PresetName(double tradeoff) const;
@@ -79,7 +84,11 @@ class HomeLink {
   uint64_t rejected_payloads_ = 0;
   int64_t next_step_wall_s_ = 0;
   std::deque<msg::ZoneState> zone_states_;
-  int64_t last_step_ = 0;  // of the last decision: what an immediate manual set-point answers
+  // Of the last decision: what an immediate manual set-point or Off answers and shows.
+  int64_t last_step_ = 0;
+  LocalSeconds last_local_ = 0;
+  double last_setpoint_c_ = 0;
+  double last_indoor_c_ = std::numeric_limits<double>::quiet_NaN();
   bool publish_failed_ = false;  // logged once per outage
   bool send_failed_ = false;
 };

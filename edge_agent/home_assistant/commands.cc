@@ -24,7 +24,8 @@ Result<double> ParseTargetTemperature(const std::string& payload, const control:
   return *v;
 }
 
-Result<Preset> ParsePreset(const std::string& payload, const std::vector<Preset>& presets) {
+Result<Preset> ParsePreset(const std::string& payload, const std::vector<Preset>& presets, double configured_tradeoff) {
+  if (payload == kNoPreset) return Preset{kNoPreset, configured_tradeoff};
   for (const Preset& p : presets)
     if (p.name == payload) return p;
   return Status::InvalidArgument(fmt::format("unknown preset '{}'", payload.substr(0, 64)));

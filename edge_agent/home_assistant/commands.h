@@ -18,8 +18,11 @@ const char* ToString(HvacMode m);
 Result<HvacMode> ParseMode(const std::string& payload);
 // A number ("21.5", or a JSON number) within the set-point bounds.
 Result<double> ParseTargetTemperature(const std::string& payload, const control::SetpointBounds& bounds);
-// One of the configured presets, by name.
-Result<Preset> ParsePreset(const std::string& payload, const std::vector<Preset>& presets);
+// Home Assistant's "no preset", which its preset list always offers and sends when picked.
+inline constexpr char kNoPreset[] = "none";
+// One of the configured presets, by name; or kNoPreset, which gives `configured_tradeoff` (the
+// controller's own, from the TOML).
+Result<Preset> ParsePreset(const std::string& payload, const std::vector<Preset>& presets, double configured_tradeoff);
 
 // When a manual target set at `now` (local seconds) ends: after hold_hours, or at the start of
 // the next occupied period if that comes first (the schedule is the controller's).

@@ -16,8 +16,10 @@ TEST(HaCommands, ModesTemperaturesAndPresetsAreChecked) {
   for (const char* bad : {"nan", "NaN", "", "hot", "19.5", "27.5", "1e400", "{\"t\": 21}"})
     EXPECT_FALSE(ParseTargetTemperature(bad, bounds).ok()) << bad;
   const std::vector<Preset> presets{{"comfort", 0.2}, {"eco", 0.8}};
-  EXPECT_EQ(ParsePreset("eco", presets)->tradeoff, 0.8);
-  EXPECT_FALSE(ParsePreset("none", presets).ok());
+  EXPECT_EQ(ParsePreset("eco", presets, 0.4)->tradeoff, 0.8);
+  EXPECT_EQ(ParsePreset("none", presets, 0.4)->tradeoff, 0.4);  // Home Assistant's own: the configured trade-off
+  EXPECT_FALSE(ParsePreset("None", presets, 0.4).ok());
+  EXPECT_FALSE(ParsePreset("turbo", presets, 0.4).ok());
 }
 
 TEST(HaCommands, AManualTargetEndsAfterItsHoursOrAtTheNextOccupiedPeriod) {
@@ -31,20 +33,32 @@ TEST(HaCommands, AManualTargetEndsAfterItsHoursOrAtTheNextOccupiedPeriod) {
   EXPECT_EQ(ManualTargetEnd(night, 8, c), FromCivil(2026, 12, 16, 7, 0));
 }
 
-TEST(HaDiscovery, NodeIdsAreSafeAndEveryEntityIsUnique) {
-  EXPECT_EQ(DiscoveryNodeId("office 2.14/a"), "office_2_14_a");
+TEST(HaDiscovery, EntityIdsAreWhatHomeAssistantAccepts) {
+  EXPECT_EQ(EntityIdSlug("plugtherm_Office-2__14_pmv"), "plugtherm_office_2_14_pmv");
+  EXPECT_EQ(EntityIdSlug("_a--b_"), "a_b");
+}
+
+TEST(HaDiscovery, EveryEntityIsUniqueAndTwoZonesNeverShareOne) {
   HomeAssistantConfig ha;
-  const auto messages = DiscoveryMessages("z", HaTopics("plugtherm/z"), ha, {20, 27}, "0.1.0");
   std::set<std::string> ids, topics;
-  for (const MqttMessage& m : messages) {
-    const nlohmann::json j = nlohmann::json::parse(m.payload);
-    ids.insert(j["unique_id"].get<std::string>());
-    topics.insert(m.topic);
-    EXPECT_EQ(j["availability_topic"], "plugtherm/z/availability");
+  size_t count = 0;
+  for (const char* zone : {"a.b", "a_b"}) {
+    const auto messages = DiscoveryMessages(zone, HaTopics(std::string("plugtherm/") + zone), ha, {20, 27}, "0.1.0");
+    for (const MqttMessage& m : messages) {
+      const nlohmann::json j = nlohmann::json::parse(m.payload);
+      ids.insert(j["unique_id"].get<std::string>());
+      topics.insert(m.topic);
+      EXPECT_EQ(j["availability_topic"], std::string("plugtherm/") + zone + "/availability");
+      EXPECT_FALSE(j.contains("object_id")) << m.topic;  // retired by Home Assistant 2026.4
+      const std::string entity = j["default_entity_id"];
+      EXPECT_EQ(entity.substr(0, entity.find('.')), m.topic.substr(14, m.topic.find('/', 14) - 14)) << m.topic;
+    }
+    count += messages.size();
   }
-  EXPECT_EQ(ids.size(), messages.size());
-  EXPECT_EQ(topics.size(), messages.size());
-  EXPECT_TRUE(topics.count("homeassistant/climate/plugtherm_z/thermostat/config"));
+  EXPECT_EQ(ids.size(), count);
+  EXPECT_EQ(topics.size(), count);
+  EXPECT_TRUE(topics.count("homeassistant/climate/plugtherm_a__b/thermostat/config"));
+  EXPECT_TRUE(topics.count("homeassistant/climate/plugtherm_a_b/thermostat/config"));
 }
 
 }  // namespace

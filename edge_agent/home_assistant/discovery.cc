@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/util/zone_id.h"
+
 namespace plugtherm::edge {
 
 HaTopics::HaTopics(const std::string& base)
@@ -14,19 +16,28 @@ HaTopics::HaTopics(const std::string& base)
       current_c(base + "/current_c"),
       current_rh(base + "/current_rh"),
       preset(base + "/preset"),
-      preset_set(base + "/preset/set") {}
+      preset_set(base + "/preset/set"),
+      action(base + "/action") {}
 
-std::string DiscoveryNodeId(const std::string& zone_id) {
-  std::string id = zone_id;
-  for (char& c : id)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) c = '_';
-  return id;
+std::string EntityIdSlug(const std::string& text) {
+  std::string slug;
+  for (char c : text) {
+    const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const bool keep = (l >= 'a' && l <= 'z') || (l >= '0' && l <= '9');
+    if (keep) slug += l;
+    else if (!slug.empty() && slug.back() != '_') slug += '_';
+  }
+  while (!slug.empty() && slug.back() == '_') slug.pop_back();
+  return slug;
 }
 
 namespace {
 
+// The device's node id in discovery topics, unique ids and identifiers.
+std::string NodeId(const std::string& zone_id) { return "plugtherm_" + ZoneIdToken(zone_id); }
+
 nlohmann::json Device(const std::string& zone_id, const HomeAssistantConfig& ha, const std::string& sw_version) {
-  return {{"identifiers", {"plugtherm_" + DiscoveryNodeId(zone_id)}},
+  return {{"identifiers", {NodeId(zone_id)}},
           {"name", ha.name.empty() ? "plugtherm " + zone_id : ha.name},
           {"manufacturer", "plugtherm"},
           {"model", "learning thermostat (edge agent)"},
@@ -35,10 +46,14 @@ nlohmann::json Device(const std::string& zone_id, const HomeAssistantConfig& ha,
 
 // The keys every entity of the device shares.
 nlohmann::json Entity(const std::string& zone_id, const HaTopics& t, const HomeAssistantConfig& ha,
-                      const std::string& sw_version, const std::string& object, const std::string& name) {
+                      const std::string& sw_version, const std::string& component, const std::string& object,
+                      const std::string& name) {
+  const std::string id = NodeId(zone_id) + "_" + object;
   return {{"name", name},
-          {"unique_id", "plugtherm_" + DiscoveryNodeId(zone_id) + "_" + object},
-          {"object_id", "plugtherm_" + DiscoveryNodeId(zone_id) + "_" + object},
+          {"unique_id", id},
+          // Home Assistant 2025.10 replaced object_id with this (object_id is refused from 2026.4);
+          // it is only the first choice of entity id, which Home Assistant suffixes if taken.
+          {"default_entity_id", component + "." + EntityIdSlug(id)},
           {"device", Device(zone_id, ha, sw_version)},
           {"availability_topic", t.availability},
           {"payload_available", "online"},
@@ -46,7 +61,7 @@ nlohmann::json Entity(const std::string& zone_id, const HaTopics& t, const HomeA
 }
 
 std::string ConfigTopic(const HomeAssistantConfig& ha, const char* component, const std::string& zone_id, const std::string& object) {
-  return ha.discovery_prefix + "/" + component + "/plugtherm_" + DiscoveryNodeId(zone_id) + "/" + object + "/config";
+  return ha.discovery_prefix + "/" + component + "/" + NodeId(zone_id) + "/" + object + "/config";
 }
 
 }  // namespace
@@ -54,7 +69,7 @@ std::string ConfigTopic(const HomeAssistantConfig& ha, const char* component, co
 std::vector<MqttMessage> DiscoveryMessages(const std::string& zone_id, const HaTopics& t, const HomeAssistantConfig& ha,
                                            const control::SetpointBounds& bounds, const std::string& sw_version) {
   std::vector<MqttMessage> out;
-  nlohmann::json climate = Entity(zone_id, t, ha, sw_version, "thermostat", "Thermostat");
+  nlohmann::json climate = Entity(zone_id, t, ha, sw_version, "climate", "thermostat", "Thermostat");
   nlohmann::json presets = nlohmann::json::array();
   for (const Preset& p : ha.presets) presets.push_back(p.name);
   climate.update({{"mode_state_topic", t.mode},
@@ -67,6 +82,7 @@ std::vector<MqttMessage> DiscoveryMessages(const std::string& zone_id, const HaT
                   {"preset_mode_state_topic", t.preset},
                   {"preset_mode_command_topic", t.preset_set},
                   {"preset_modes", presets},
+                  {"action_topic", t.action},
                   {"min_temp", bounds.min_c},
                   {"max_temp", bounds.max_c},
                   {"temp_step", 0.5},
@@ -95,7 +111,7 @@ std::vector<MqttMessage> DiscoveryMessages(const std::string& zone_id, const HaT
        {{"device_class", "problem"}, {"payload_on", "true"}, {"payload_off", "false"}}},
   };
   for (const SensorSpec& s : sensors) {
-    nlohmann::json e = Entity(zone_id, t, ha, sw_version, s.object, s.name);
+    nlohmann::json e = Entity(zone_id, t, ha, sw_version, s.component, s.object, s.name);
     const bool binary = std::string(s.component) == "binary_sensor";
     // Booleans rendered as the payload_on/payload_off strings; numbers and text as they are.
     e["value_template"] = binary ? std::string("{{ 'true' if value_json.") + s.field + " else 'false' }}"

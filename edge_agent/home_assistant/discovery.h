@@ -9,6 +9,7 @@
 //                       last_retrain_time_s, trainer_reachable, holding, hold_reason,
 //                       rejected_readings, rejected_commands, manual_until_s
 //   base/mode, base/target_c, base/current_c, base/current_rh, base/preset  (retained, plain)
+//   base/action         what the device is doing: heating, cooling, idle or off (retained)
 //   base/mode/set, base/target_c/set, base/preset/set                     (commands in)
 #pragma once
 
@@ -35,15 +36,17 @@ struct HomeAssistantConfig {
 
 struct HaTopics {
   explicit HaTopics(const std::string& base);
-  std::string availability, state, mode, mode_set, target, target_set, current_c, current_rh, preset, preset_set;
+  std::string availability, state, mode, mode_set, target, target_set, current_c, current_rh, preset, preset_set,
+      action;
 };
 
 struct MqttMessage {
   std::string topic, payload;
 };
 
-// Node ids in discovery topics and unique ids: the zone id with anything but [a-zA-Z0-9_-] as _.
-std::string DiscoveryNodeId(const std::string& zone_id);
+// An entity id's object part as Home Assistant accepts it: [a-z0-9_], no '_' doubled, first or
+// last. Lossy, which is why it is only a default_entity_id; unique ids keep ZoneIdToken's form.
+std::string EntityIdSlug(const std::string& text);
 
 // Retained discovery configs: one climate entity and sensors for PMV, set-point source, epsilon,
 // model version, last retrain, trainer reachable and holding.

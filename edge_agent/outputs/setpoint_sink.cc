@@ -1,6 +1,7 @@
 #include "edge_agent/outputs/setpoint_sink.h"
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <fmt/format.h>
@@ -32,15 +33,16 @@ class MqttSink final : public SetpointSink {
 
 class ExecSink final : public SetpointSink {
  public:
-  explicit ExecSink(std::vector<std::string> argv) : argv_(std::move(argv)) {}
+  ExecSink(std::vector<std::string> argv, double timeout_s) : argv_(std::move(argv)), timeout_s_(timeout_s) {}
   // A hook still running when the agent stops is stopped too, not waited for forever.
   ~ExecSink() override {
     if (child_ <= 0 || waitpid(child_, nullptr, WNOHANG) == child_) return;
-    kill(child_, SIGTERM);
+    kill(-child_, SIGKILL);
     waitpid(child_, nullptr, 0);
   }
 
   Status Send(const SetpointCommand& c) override {
+    Poll();
     if (Status s = Reap(); !s.ok()) return s;
     if (child_ > 0) return Status::Internal(fmt::format("{}: the last run (pid {}) has not finished", Describe(), child_));
     std::vector<std::string> args;
@@ -50,29 +52,61 @@ class ExecSink final : public SetpointSink {
     cargs.push_back(nullptr);
     const pid_t pid = fork();
     if (pid < 0) return Status::IoError(fmt::format("{}: fork: {}", Describe(), std::strerror(errno)));
-    if (pid == 0) {
-      execv(cargs[0], cargs.data());
-      _exit(127);
-    }
+    if (pid == 0) RunChild(cargs);
+    setpgid(pid, pid);  // also here: a kill of the group must not race the child's own setpgid
     child_ = pid;
+    deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                        std::chrono::duration<double>(timeout_s_));
     return Status::Ok();
   }
+
+  // A hung relay script would hold back every later set-point: past its timeout it is killed,
+  // with whatever it started (its own process group), and the next Send reports it.
+  void Poll() override {
+    if (child_ <= 0 || killed_ || std::chrono::steady_clock::now() < deadline_) return;
+    if (waitpid(child_, &status_, WNOHANG) == child_) {
+      finished_ = true;
+      return;
+    }
+    kill(-child_, SIGKILL);
+    killed_ = true;
+  }
+
   std::string Describe() const override { return "exec " + argv_.front(); }
 
  private:
+  // In the child, between fork and exec: only async-signal-safe calls.
+  [[noreturn]] static void RunChild(std::vector<char*>& cargs) {
+    setpgid(0, 0);
+    // The agent's sockets, SQLite and lock files are not the hook's to hold open.
+    if (close_range(3, ~0U, 0) != 0)
+      for (int fd = 3; fd < 1024; ++fd) close(fd);
+    execv(cargs[0], cargs.data());
+    _exit(127);
+  }
+
   // The previous run's outcome, once it has ended.
   Status Reap() {
     if (child_ <= 0) return Status::Ok();
-    int status = 0;
-    if (waitpid(child_, &status, WNOHANG) != child_) return Status::Ok();
+    if (!finished_ && waitpid(child_, &status_, killed_ ? 0 : WNOHANG) != child_) return Status::Ok();
+    const int status = status_;
+    const bool killed = killed_;
     child_ = 0;
+    finished_ = killed_ = false;
+    if (killed)
+      return Status::Internal(fmt::format("{}: the last run took longer than its timeout of {} s and was killed", Describe(), timeout_s_));
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return Status::Ok();
     return Status::Internal(fmt::format("{}: the last run failed ({})", Describe(),
                                         WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status)) : "killed by a signal"));
   }
 
   std::vector<std::string> argv_;
+  double timeout_s_;
   pid_t child_ = 0;
+  std::chrono::steady_clock::time_point deadline_;
+  int status_ = 0;
+  bool finished_ = false;  // reaped by Poll, its status kept for the next Send
+  bool killed_ = false;
 };
 
 }  // namespace
@@ -93,7 +127,7 @@ Status CheckTemplate(const std::string& text) {
 
 std::string ExpandTemplate(const std::string& text, const SetpointCommand& c) {
   std::string out = Replace(text, "{setpoint}", fmt::format("{}", c.setpoint_c));
-  out = Replace(out, "{mode}", c.hvac_on ? "heat" : "off");
+  out = Replace(out, "{mode}", !c.hvac_on ? "off" : c.cooling ? "cool" : "heat");
   out = Replace(out, "{hvac_on}", c.hvac_on ? "true" : "false");
   out = Replace(out, "{step}", std::to_string(c.step));
   return Replace(out, "{source}", std::to_string(c.source));
@@ -103,6 +137,8 @@ std::unique_ptr<SetpointSink> MakeMqttSink(mqtt::Client* client, std::string top
   return std::make_unique<MqttSink>(client, std::move(topic), std::move(payload), retain);
 }
 
-std::unique_ptr<SetpointSink> MakeExecSink(std::vector<std::string> argv) { return std::make_unique<ExecSink>(std::move(argv)); }
+std::unique_ptr<SetpointSink> MakeExecSink(std::vector<std::string> argv, double timeout_s) {
+  return std::make_unique<ExecSink>(std::move(argv), timeout_s);
+}
 
 }  // namespace plugtherm::edge

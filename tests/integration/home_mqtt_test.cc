@@ -25,7 +25,7 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-constexpr char kZone[] = "living.room";  // a dot: topics keep it, discovery ids must not
+constexpr char kZone[] = "living.room";  // a dot: topics keep it, discovery ids write it "__"
 constexpr char kBase[] = "plugtherm/living.room";
 
 // Home Assistant's side: every message seen, and the last one per topic.
@@ -147,12 +147,14 @@ class HomeMqtt : public ::testing::Test {
 // schema), and of the PMV sensor.
 TEST_F(HomeMqtt, AnnouncesItselfToHomeAssistant) {
   StartAgent(4);
-  const std::string climate_topic = "homeassistant/climate/plugtherm_living_room/thermostat/config";
+  const std::string climate_topic = "homeassistant/climate/plugtherm_living__room/thermostat/config";
   ASSERT_TRUE(ha_->WaitFor(climate_topic, [](const std::string&) { return true; })) << Log();
   const json c = json::parse(ha_->Last(climate_topic));
   EXPECT_EQ(c["name"], "Thermostat");
-  EXPECT_EQ(c["unique_id"], "plugtherm_living_room_thermostat");
-  EXPECT_EQ(c["device"]["identifiers"], json::array({"plugtherm_living_room"}));
+  EXPECT_EQ(c["unique_id"], "plugtherm_living__room_thermostat");
+  EXPECT_EQ(c["default_entity_id"], "climate.plugtherm_living_room_thermostat");  // Home Assistant's slug
+  EXPECT_FALSE(c.contains("object_id"));  // retired by Home Assistant 2026.4
+  EXPECT_EQ(c["device"]["identifiers"], json::array({"plugtherm_living__room"}));
   EXPECT_EQ(c["device"]["name"], "Living room");
   EXPECT_EQ(c["availability_topic"], Topic("/availability"));
   EXPECT_EQ(c["payload_available"], "online");
@@ -167,25 +169,27 @@ TEST_F(HomeMqtt, AnnouncesItselfToHomeAssistant) {
   EXPECT_EQ(c["preset_mode_state_topic"], Topic("/preset"));
   EXPECT_EQ(c["preset_mode_command_topic"], Topic("/preset/set"));
   EXPECT_EQ(c["preset_modes"], json::array({"comfort", "balanced", "eco"}));
+  EXPECT_EQ(c["action_topic"], Topic("/action"));
   EXPECT_EQ(c["min_temp"], 20.0);
   EXPECT_EQ(c["max_temp"], 27.0);
   EXPECT_EQ(c["temp_step"], 0.5);
   EXPECT_EQ(c["temperature_unit"], "C");
-  const std::string pmv_topic = "homeassistant/sensor/plugtherm_living_room/pmv/config";
+  const std::string pmv_topic = "homeassistant/sensor/plugtherm_living__room/pmv/config";
   ASSERT_TRUE(ha_->WaitFor(pmv_topic, [](const std::string&) { return true; }));
   const json pmv = json::parse(ha_->Last(pmv_topic));
   EXPECT_EQ(pmv["state_topic"], Topic("/state"));
   EXPECT_EQ(pmv["value_template"], "{{ value_json.pmv }}");
-  EXPECT_EQ(pmv["unique_id"], "plugtherm_living_room_pmv");
+  EXPECT_EQ(pmv["unique_id"], "plugtherm_living__room_pmv");
+  EXPECT_EQ(pmv["default_entity_id"], "sensor.plugtherm_living_room_pmv");
   EXPECT_EQ(pmv["device"], c["device"]);
   EXPECT_TRUE(ha_->WaitFor(Topic("/availability"), [](const std::string& p) { return p == "online"; }));
   EXPECT_TRUE(ha_->WaitFor(Topic("/mode"), [](const std::string& p) { return p == "auto"; }));
   EXPECT_TRUE(ha_->WaitFor(Topic("/preset"), [](const std::string& p) { return p == "balanced"; }));
   for (const char* object : {"setpoint_source", "epsilon", "model_version", "last_retrain"})
-    EXPECT_TRUE(ha_->WaitFor(std::string("homeassistant/sensor/plugtherm_living_room/") + object + "/config",
+    EXPECT_TRUE(ha_->WaitFor(std::string("homeassistant/sensor/plugtherm_living__room/") + object + "/config",
                              [this](const std::string& p) { return json::parse(p)["state_topic"] == Topic("/state"); })) << object;
   for (const char* object : {"trainer_reachable", "holding"})
-    EXPECT_TRUE(ha_->WaitFor(std::string("homeassistant/binary_sensor/plugtherm_living_room/") + object + "/config",
+    EXPECT_TRUE(ha_->WaitFor(std::string("homeassistant/binary_sensor/plugtherm_living__room/") + object + "/config",
                              [](const std::string& p) { return json::parse(p)["payload_on"] == "true"; })) << object;
 }
 
@@ -202,6 +206,8 @@ TEST_F(HomeMqtt, ReadingsInSetpointOutCommandsChecked) {
   EXPECT_LE(valve["current_heating_setpoint"].get<double>(), 27.0);
   EXPECT_EQ(valve["system_mode"], "heat");
   EXPECT_TRUE(ha_->WaitFor(Topic("/current_c"), [](const std::string& p) { return p == "21.50"; }));
+  // Heating while the room (21.5 C) is below the set-point, idle at or above it.
+  EXPECT_TRUE(ha_->WaitFor(Topic("/action"), [](const std::string& p) { return p == "heating" || p == "idle"; })) << Log();
 
   // Garbage: refused, counted, the last good state kept.
   ha_->Publish("test/outdoor", "not json at all");
@@ -215,21 +221,32 @@ TEST_F(HomeMqtt, ReadingsInSetpointOutCommandsChecked) {
   EXPECT_EQ(s["preset"], "balanced");
   EXPECT_NE(Log().find("refused a message on test/outdoor"), std::string::npos);
 
-  // A preset changes the trade-off live.
+  // A preset changes the trade-off live; Home Assistant's own "none" brings back the configured one.
   OutdoorReports();
   ha_->Publish(Topic("/preset/set"), "eco");
   s = ha_->WaitState([](const json& j) { return j["preset"] == "eco"; });
   ASSERT_FALSE(s.is_null()) << Log();
   EXPECT_EQ(s["tradeoff"], 0.8);
   EXPECT_TRUE(ha_->WaitFor(Topic("/preset"), [](const std::string& p) { return p == "eco"; }));
+  ha_->Publish(Topic("/preset/set"), "none");
+  s = ha_->WaitState([](const json& j) { return j["tradeoff"] == 0.5; });
+  ASSERT_FALSE(s.is_null()) << Log();
+  EXPECT_EQ(s["preset"], "balanced");  // the configured trade-off is the balanced preset's
+  EXPECT_EQ(s["rejected_commands"], 4);
+  OutdoorReports();
+  ha_->Publish(Topic("/preset/set"), "eco");
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["preset"] == "eco"; }).is_null());
 
-  // A manual target goes out at once and wins until it expires; then learning resumes.
+  // A manual target goes out at once and wins until it expires; then learning resumes. Home
+  // Assistant's turn-on resends "auto": that keeps the target.
   OutdoorReports();
   ha_->Publish(Topic("/target_c/set"), "24.5");
+  ha_->Publish(Topic("/mode/set"), "auto");
   EXPECT_TRUE(ha_->WaitFor("test/trv/set", [](const std::string& p) { return json::parse(p)["current_heating_setpoint"] == 24.5; }, 5));
   s = ha_->WaitState([](const json& j) { return j["source"] == "manual"; }, 5);
   ASSERT_FALSE(s.is_null()) << Log();
   EXPECT_EQ(s["setpoint_c"], 24.5);
+  EXPECT_EQ(s["mode"], "auto");
   EXPECT_TRUE(s["manual_until_s"].is_number());
   OutdoorReports();
   s = ha_->WaitState([](const json& j) { return j["source"] != "manual" && j["holding"] == false; }, 10);
@@ -237,9 +254,12 @@ TEST_F(HomeMqtt, ReadingsInSetpointOutCommandsChecked) {
   EXPECT_TRUE(s["manual_until_s"].is_null());
   EXPECT_NE(Log().find("manual target 24.5 C ended; learning resumes"), std::string::npos);
 
-  // Mode off: the valve is no longer driven, the agent keeps recording.
+  // Mode off: the valve is switched off at once and stays off at every step (Home Assistant's
+  // Off means the device is off); the agent keeps recording.
   OutdoorReports();
   ha_->Publish(Topic("/mode/set"), "off");
+  EXPECT_TRUE(ha_->WaitFor("test/trv/set", [](const std::string& p) { return json::parse(p)["system_mode"] == "off"; }, 5)) << Log();
+  EXPECT_TRUE(ha_->WaitFor(Topic("/action"), [](const std::string& p) { return p == "off"; }, 5));
   s = ha_->WaitState([](const json& j) { return j["mode"] == "off"; });
   ASSERT_FALSE(s.is_null());
   const int64_t seq_off = s["book_seq"];
@@ -247,7 +267,9 @@ TEST_F(HomeMqtt, ReadingsInSetpointOutCommandsChecked) {
   OutdoorReports();
   s = ha_->WaitState([&](const json& j) { return j["book_seq"].get<int64_t>() >= seq_off + 2; });
   ASSERT_FALSE(s.is_null()) << Log();
-  EXPECT_EQ(ha_->Count("test/trv/set"), sent);
+  EXPECT_GT(ha_->Count("test/trv/set"), sent);
+  EXPECT_EQ(json::parse(ha_->Last("test/trv/set"))["system_mode"], "off");
+  EXPECT_EQ(ha_->Last(Topic("/action")), "off");
   EXPECT_EQ(s["hvac_on"], false);
 
   agent_->Stop();
@@ -296,7 +318,7 @@ TEST_F(HomeMqtt, HoldsThroughAVanishedSensorAndABrokerRestart) {
   ha_ = std::make_unique<Observer>(broker_->url());
   // No persistence: the broker lost every retained message; the agent announces itself again.
   EXPECT_TRUE(ha_->WaitFor(Topic("/availability"), [](const std::string& p) { return p == "online"; }, 40)) << Log();
-  EXPECT_TRUE(ha_->WaitFor("homeassistant/climate/plugtherm_living_room/thermostat/config", [](const std::string&) { return true; }));
+  EXPECT_TRUE(ha_->WaitFor("homeassistant/climate/plugtherm_living__room/thermostat/config", [](const std::string&) { return true; }));
   OutdoorReports();
   ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["holding"] == false; }).is_null()) << Log();
 
@@ -304,8 +326,8 @@ TEST_F(HomeMqtt, HoldsThroughAVanishedSensorAndABrokerRestart) {
   EXPECT_TRUE(ha_->WaitFor(Topic("/availability"), [](const std::string& p) { return p == "offline"; }, 90));
 }
 
-// A person's mode and preset survive a kill -9: the restarted agent does not drive a device
-// that was switched off.
+// A person's mode and preset survive a kill -9: the restarted agent keeps a device that was
+// switched off, off.
 TEST_F(HomeMqtt, ARestartKeepsWhatThePersonSet) {
   StartAgent(4);
   ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["holding"] == false; }).is_null()) << Log();
@@ -325,7 +347,9 @@ TEST_F(HomeMqtt, ARestartKeepsWhatThePersonSet) {
   EXPECT_EQ(s["mode"], "off");
   EXPECT_EQ(s["preset"], "comfort");
   EXPECT_EQ(s["tradeoff"], 0.2);
-  EXPECT_EQ(ha_->Count("test/trv/set"), sent);
+  // The restarted agent switches the device off again, never on.
+  EXPECT_GT(ha_->Count("test/trv/set"), sent);
+  EXPECT_EQ(json::parse(ha_->Last("test/trv/set"))["system_mode"], "off");
   EXPECT_NE(Log().find("home settings restored: mode off, preset comfort"), std::string::npos) << Log();
 }
 
