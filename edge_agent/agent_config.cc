@@ -1,6 +1,7 @@
 #include "edge_agent/agent_config.h"
 
 #include <fmt/format.h>
+#include <sys/stat.h>
 
 #include "core/control/controller_config_keys.h"
 #include "core/dds/domain.h"
@@ -78,6 +79,27 @@ Status ReadStrings(const toml::table& t, TomlKeys& k, const std::string& path, c
   return Status::Ok();
 }
 
+// A secret (the password, a private key) that anyone on the machine can read is no secret:
+// refused, not silently used. A file not there yet (a config checked on another machine) is
+// not an error here; opening it is, when the link starts.
+Status CheckFileMode(const char* key, const std::string& file, bool secret) {
+  struct stat st {};
+  if (file.empty() || stat(file.c_str(), &st) != 0) return Status::Ok();
+  if (!S_ISREG(st.st_mode)) return Status::InvalidArgument(fmt::format("key mqtt.{}: {} is not a file", key, file));
+  if (secret && (st.st_mode & S_IRWXO))
+    return Status::InvalidArgument(fmt::format("key mqtt.{}: {} has mode {:04o}, which lets others read it (chmod o-rwx)", key, file, st.st_mode & 07777));
+  return Status::Ok();
+}
+
+Status CheckTlsFiles(const MqttConfig& m, bool tls) {
+  if (!tls && !(m.ca_file.empty() && m.cert_file.empty() && m.key_file.empty()))
+    return Status::InvalidArgument("keys mqtt.ca_file, cert_file and key_file need an mqtts:// url");
+  if (m.cert_file.empty() != m.key_file.empty()) return Status::InvalidArgument("keys mqtt.cert_file and mqtt.key_file go together");
+  if (Status s = CheckFileMode("ca_file", m.ca_file, false); !s.ok()) return s;
+  if (Status s = CheckFileMode("cert_file", m.cert_file, false); !s.ok()) return s;
+  return CheckFileMode("key_file", m.key_file, true);
+}
+
 Status ReadMqttKeys(const toml::table& t, const std::string& path, MqttConfig& m) {
   TomlKeys k(t, path, "mqtt");
   k.String("url", m.url, true);
@@ -85,8 +107,15 @@ Status ReadMqttKeys(const toml::table& t, const std::string& path, MqttConfig& m
   k.String("username", m.username);
   k.String("password_file", m.password_file);
   k.String("base_topic", m.base_topic);
+  k.String("ca_file", m.ca_file);
+  k.String("cert_file", m.cert_file);
+  k.String("key_file", m.key_file);
   if (Status s = k.Finish(); !s.ok()) return s;
-  if (auto a = mqtt::ParseBrokerUrl(m.url); !a.ok()) return Status::InvalidArgument(fmt::format("{}: key mqtt.url: {}", path, a.status().message()));
+  auto a = mqtt::ParseBrokerUrl(m.url);
+  if (!a.ok()) return Status::InvalidArgument(fmt::format("{}: key mqtt.url: {}", path, a.status().message()));
+  if (Status s = CheckTlsFiles(m, a->tls); !s.ok()) return Status::InvalidArgument(fmt::format("{}: {}", path, s.message()));
+  if (Status s = CheckFileMode("password_file", m.password_file, true); !s.ok())
+    return Status::InvalidArgument(fmt::format("{}: {}", path, s.message()));
   if (m.base_topic.find_first_of("#+") != std::string::npos || (!m.base_topic.empty() && m.base_topic.back() == '/'))
     return Status::InvalidArgument(fmt::format("{}: key mqtt.base_topic must hold no wildcard and not end in /", path));
   return Status::Ok();

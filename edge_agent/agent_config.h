@@ -18,11 +18,14 @@ namespace plugtherm::edge {
 // Tables [mqtt], [readings] (and [readings.<reading>]), [setpoint.mqtt], [setpoint.exec],
 // [home_assistant]; all optional: without them the agent hears and drives DDS only.
 struct MqttConfig {
-  std::string url;            // "mqtt://host:port"; empty: no MQTT
+  std::string url;            // "mqtt://host:port" or "mqtts://host:port" (TLS); empty: no MQTT
   std::string client_id;      // empty: plugtherm-<zone_id>
   std::string username;
   std::string password_file;  // the password, first line of this file (not in the TOML)
   std::string base_topic;     // empty: plugtherm/<zone_id>
+  // mqtts:// only: the CA the broker's certificate must chain to (empty: the system's), and a
+  // client certificate and its key (both or neither; the key readable by its owner only).
+  std::string ca_file, cert_file, key_file;
 };
 
 struct HomeConfig {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace plugtherm::edge {
 namespace {
@@ -129,6 +130,36 @@ TEST(AgentConfig, HomeValuesAreCheckedAndNamed) {
   Status s = ValidateAgentConfig(c);
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("[home_assistant] needs [mqtt] url"), std::string::npos) << s.message();
+}
+
+// The broker's secrets and TLS files: a password or key others can read is refused, TLS files
+// need an mqtts:// url, a client certificate needs its key.
+TEST(AgentConfig, MqttSecretsAndTlsFilesAreChecked) {
+  const auto dir = std::filesystem::temp_directory_path() / ("plugtherm_secret_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string secret = (dir / "secret").string(), ca = (dir / "ca.crt").string();
+  std::ofstream(secret) << "hunter2\n";
+  std::ofstream(ca) << "not checked here\n";
+  namespace fs = std::filesystem;
+  fs::permissions(secret, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::others_read);
+  const std::pair<std::string, std::string> cases[] = {
+      {"[mqtt]\nurl = \"mqtt://x\"\npassword_file = \"" + secret + "\"\n", "has mode 0644, which lets others read it"},
+      {"[mqtt]\nurl = \"mqtts://x\"\ncert_file = \"" + ca + "\"\nkey_file = \"" + secret + "\"\n", "key mqtt.key_file"},
+      {"[mqtt]\nurl = \"mqtt://x\"\nca_file = \"" + ca + "\"\n", "need an mqtts:// url"},
+      {"[mqtt]\nurl = \"mqtts://x\"\ncert_file = \"" + ca + "\"\n", "go together"},
+      {"[mqtt]\nurl = \"mqtts://x\"\nca_file = \"" + dir.string() + "\"\n", "is not a file"},
+  };
+  for (const auto& [text, expected] : cases) {
+    AgentConfig c;
+    Status s = LoadAgentConfig(Write(text), c);
+    ASSERT_FALSE(s.ok()) << text;
+    EXPECT_NE(s.message().find(expected), std::string::npos) << text << " -> " << s.message();
+  }
+  fs::permissions(secret, fs::perms::owner_read | fs::perms::group_read);  // 0440: the agent's group may read it
+  AgentConfig c;
+  EXPECT_TRUE(LoadAgentConfig(Write("[mqtt]\nurl = \"mqtts://x\"\nca_file = \"" + ca + "\"\npassword_file = \"" + secret + "\"\n"), c).ok());
+  EXPECT_EQ(c.home.mqtt.ca_file, ca);
+  fs::remove_all(dir);
 }
 
 // One rule per value: what the file says and what a flag sets (main.cc writes flags into the

@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sys/stat.h>
 
 #include "core/dds/mqtt_house_json.h"
 #include "edge_agent/home_assistant/hvac_action.h"
@@ -24,12 +23,6 @@ nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 
 Result<std::string> ReadPassword(const std::string& file) {
   if (file.empty()) return std::string();
-  struct stat st {};
-  if (stat(file.c_str(), &st) != 0) return Status::IoError(fmt::format("mqtt password_file {}: cannot read", file));
-  // A secret anyone on the machine can read is no secret: refused, not silently used.
-  if (st.st_mode & S_IRWXO)
-    return Status::InvalidArgument(fmt::format("mqtt password_file {}: mode {:04o} lets others read it (chmod o-rwx, e.g. 0600 or 0640)",
-                                               file, st.st_mode & 07777));
   std::ifstream in(file);
   std::string line;
   if (!in || !std::getline(in, line)) return Status::IoError(fmt::format("mqtt password_file {}: cannot read", file));
@@ -63,6 +56,7 @@ Result<std::unique_ptr<HomeLink>> HomeLink::Create(const AgentConfig& config, Lo
     o.client_id = h.mqtt.client_id.empty() ? "plugtherm-" + config.zone_id : h.mqtt.client_id;
     o.username = h.mqtt.username;
     o.password = *password;
+    o.tls = {h.mqtt.ca_file, h.mqtt.cert_file, h.mqtt.key_file};
     o.will_topic = link->topics_.availability;
     o.will_payload = "offline";
     auto client = mqtt::Client::Start(o);
@@ -128,12 +122,18 @@ void HomeLink::Poll(int64_t wall_s, LocalSeconds local_now, control::DecisionCyc
         log_(fmt::format("mqtt: disconnected (reason {}); reconnecting, readings from MQTT will go stale", e.code));
         break;
       case mqtt::Event::Kind::kMessage: OnMessage(e, wall_s, local_now, cycle); break;
+      case mqtt::Event::Kind::kError:
+        // The network thread retries every few seconds: each different reason once.
+        if (e.payload != last_mqtt_error_) log_("mqtt: " + e.payload);
+        last_mqtt_error_ = e.payload;
+        break;
     }
   }
 }
 
 void HomeLink::OnConnected() {
   log_(fmt::format("mqtt: connected to {}", config_.home.mqtt.url));
+  last_mqtt_error_.clear();
   publish_failed_ = false;
   PublishRetained(topics_.availability, "online");
   if (!config_.home.home_assistant) return;

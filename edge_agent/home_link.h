@@ -90,6 +90,7 @@ class HomeLink {
   double last_setpoint_c_ = 0;
   double last_indoor_c_ = std::numeric_limits<double>::quiet_NaN();
   bool publish_failed_ = false;  // logged once per outage
+  std::string last_mqtt_error_;  // logged once until it changes or the client connects
   bool send_failed_ = false;
 };
 

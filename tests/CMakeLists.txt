@@ -135,7 +135,7 @@ target_link_libraries(plugtherm-crossarch PRIVATE plugtherm_core)
 
 add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc ../edge_agent/sources/reading_set_test.cc
   ../edge_agent/outputs/setpoint_sink_test.cc ../edge_agent/home_assistant/commands_test.cc
-  ../edge_agent/home_assistant/user_settings_test.cc ../edge_agent/home_assistant/hvac_action_test.cc ../edge_agent/home_link_test.cc ../core/dds/conversions_test.cc ../core/dds/topics_test.cc)
+  ../edge_agent/home_assistant/user_settings_test.cc ../edge_agent/home_assistant/hvac_action_test.cc ../core/dds/conversions_test.cc ../core/dds/topics_test.cc)
 target_link_libraries(plugtherm-edge-tests PRIVATE plugtherm_edge GTest::gtest_main)
 target_compile_definitions(plugtherm-edge-tests PRIVATE PLUGTHERM_EDGE_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.example.toml"
   PLUGTHERM_EDGE_HOME_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.home.example.toml")
@@ -146,7 +146,7 @@ target_link_libraries(plugtherm-agent-tests PRIVATE plugtherm_edge GTest::gtest_
 gtest_discover_tests(plugtherm-agent-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 # The agent in a home: a real mosquitto broker and a fake IIO tree (DDS domain 184); the
 # simulator as the house over MQTT (plugtherm-sim run --mqtt, DDS domain 185).
-add_executable(plugtherm-home-tests integration/home_mqtt_test.cc integration/mqtt_house_test.cc)
+add_executable(plugtherm-home-tests integration/home_mqtt_test.cc integration/mqtt_house_test.cc integration/mqtt_tls_test.cc)
 target_include_directories(plugtherm-home-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(plugtherm-home-tests PRIVATE plugtherm_edge plugtherm_sim_distributed GTest::gtest_main)
 target_compile_definitions(plugtherm-home-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>"

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <deque>
 #include <fmt/format.h>
+#include <unistd.h>
 #include <mosquitto.h>
 #include <mutex>
 #include <set>
@@ -12,11 +13,18 @@
 namespace plugtherm::edge::mqtt {
 
 Result<BrokerAddress> ParseBrokerUrl(const std::string& url) {
-  const std::string scheme = "mqtt://";
-  if (url.rfind(scheme, 0) != 0) return Status::InvalidArgument(fmt::format("broker url '{}' must start with mqtt://", url));
-  std::string rest = url.substr(scheme.size());
-  if (!rest.empty() && rest.back() == '/') rest.pop_back();
   BrokerAddress a;
+  std::string rest;
+  if (url.rfind("mqtt://", 0) == 0) {
+    rest = url.substr(7);
+  } else if (url.rfind("mqtts://", 0) == 0) {
+    rest = url.substr(8);
+    a.tls = true;
+    a.port = 8883;
+  } else {
+    return Status::InvalidArgument(fmt::format("broker url '{}' must start with mqtt:// or mqtts://", url));
+  }
+  if (!rest.empty() && rest.back() == '/') rest.pop_back();
   const size_t colon = rest.rfind(':');
   a.host = rest.substr(0, colon);
   if (colon != std::string::npos) {
@@ -55,6 +63,10 @@ class MosquittoClient final : public Client {
     // Small messages at once: with Nagle's algorithm a command or a lockstep answer waits for
     // the peer's delayed ACK (about 40 ms each way).
     mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
+    if (o.broker.tls) {
+      if (Status s = SetTls(o.tls); !s.ok()) return s;
+    }
+    mosquitto_log_callback_set(mosq_, &OnLog);
     if (!o.username.empty()) mosquitto_username_pw_set(mosq_, o.username.c_str(), o.password.empty() ? nullptr : o.password.c_str());
     if (!o.will_topic.empty()) {
       const int rc = mosquitto_will_set(mosq_, o.will_topic.c_str(), static_cast<int>(o.will_payload.size()),
@@ -99,6 +111,20 @@ class MosquittoClient final : public Client {
   }
 
  private:
+  // Peer verification on, and the host name checked against the certificate (tls_insecure off).
+  Status SetTls(const TlsFiles& t) {
+    auto opt = [](const std::string& f) { return f.empty() ? nullptr : f.c_str(); };
+    for (const std::string* f : {&t.ca_file, &t.cert_file, &t.key_file})
+      if (!f->empty() && access(f->c_str(), R_OK) != 0)
+        return Status::IoError(fmt::format("mqtt tls: cannot read {}: {}", *f, std::strerror(errno)));
+    const char* ca_path = t.ca_file.empty() ? "/etc/ssl/certs" : nullptr;
+    if (int rc = mosquitto_tls_set(mosq_, opt(t.ca_file), ca_path, opt(t.cert_file), opt(t.key_file), nullptr); rc != MOSQ_ERR_SUCCESS)
+      return Error("tls", rc);
+    if (int rc = mosquitto_tls_opts_set(mosq_, 1 /* SSL_VERIFY_PEER */, nullptr, nullptr); rc != MOSQ_ERR_SUCCESS) return Error("tls", rc);
+    mosquitto_tls_insecure_set(mosq_, false);
+    return Status::Ok();
+  }
+
   static Status Error(const std::string& what, int rc) {
     return Status::IoError(fmt::format("mqtt {}: {}", what, rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : mosquitto_strerror(rc)));
   }
@@ -138,6 +164,13 @@ class MosquittoClient final : public Client {
     e.kind = Event::Kind::kDisconnected;
     e.code = rc;
     self->Push(std::move(e));
+  }
+  static void OnLog(struct mosquitto*, void* self_ptr, int level, const char* line) {
+    if (!(level & MOSQ_LOG_ERR) || line == nullptr) return;
+    Event e;
+    e.kind = Event::Kind::kError;
+    e.payload = line;
+    static_cast<MosquittoClient*>(self_ptr)->Push(std::move(e));
   }
   static void OnMessage(struct mosquitto*, void* self_ptr, const struct mosquitto_message* m) {
     Event e;

@@ -15,15 +15,24 @@
 
 namespace plugtherm::edge::mqtt {
 
-// "mqtt://host:port" (port 1883 when left out).
+// "mqtt://host:port" (port 1883 when left out) or "mqtts://host:port" (TLS, port 8883).
 struct BrokerAddress {
   std::string host;
   int port = 1883;
+  bool tls = false;
 };
 Result<BrokerAddress> ParseBrokerUrl(const std::string& url);
 
+// For an mqtts:// broker. The broker's certificate must chain to ca_file (empty: the system's
+// CAs in /etc/ssl/certs) and name the host connected to; a client certificate is sent when
+// cert_file and key_file are given.
+struct TlsFiles {
+  std::string ca_file, cert_file, key_file;
+};
+
 struct ClientOptions {
   BrokerAddress broker;
+  TlsFiles tls;
   std::string client_id;
   std::string username, password;  // empty: anonymous
   // Published by the broker, retained, when this client vanishes without disconnecting.
@@ -32,8 +41,10 @@ struct ClientOptions {
 };
 
 struct Event {
-  enum class Kind { kConnected, kDisconnected, kMessage } kind = Kind::kMessage;
-  std::string topic, payload;  // kMessage
+  // kError: libmosquitto's own error line (a refused TLS handshake, an unreachable host), which
+  // the reconnecting network thread would otherwise keep to itself.
+  enum class Kind { kConnected, kDisconnected, kMessage, kError } kind = Kind::kMessage;
+  std::string topic, payload;  // kMessage; kError: payload is the line
   int code = 0;                // kConnected: CONNACK code; kDisconnected: libmosquitto reason
 };
 

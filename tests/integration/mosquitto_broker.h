@@ -45,9 +45,13 @@ inline bool Accepts(int port) {
 
 class MosquittoBroker {
  public:
-  explicit MosquittoBroker(std::filesystem::path dir) : dir_(std::move(dir)), port_(FreeLoopbackPort()) {
+  // `tls_options`: the listener's cafile/certfile/keyfile (and require_certificate) lines, for
+  // an mqtts:// broker; empty: plain MQTT.
+  explicit MosquittoBroker(std::filesystem::path dir, std::string tls_options = "")
+      : dir_(std::move(dir)), port_(FreeLoopbackPort()), tls_(!tls_options.empty()) {
     std::filesystem::create_directories(dir_);
-    std::ofstream(dir_ / "mosquitto.conf") << "listener " << port_ << " 127.0.0.1\nallow_anonymous true\npersistence false\nset_tcp_nodelay true\n";
+    std::ofstream(dir_ / "mosquitto.conf") << "listener " << port_ << " 127.0.0.1\n" << tls_options
+                                           << "allow_anonymous true\npersistence false\nset_tcp_nodelay true\n";
   }
   // Starts it and waits until it accepts connections.
   bool Start() {
@@ -66,11 +70,12 @@ class MosquittoBroker {
     process_.reset();
   }
   int port() const { return port_; }
-  std::string url() const { return "mqtt://127.0.0.1:" + std::to_string(port_); }
+  std::string url() const { return std::string(tls_ ? "mqtts" : "mqtt") + "://127.0.0.1:" + std::to_string(port_); }
 
  private:
   std::filesystem::path dir_;
   int port_;
+  bool tls_;
   std::unique_ptr<sim::distributed::ChildProcess> process_;
 };
 
