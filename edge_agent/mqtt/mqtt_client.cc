@@ -1,5 +1,6 @@
 #include "edge_agent/mqtt/mqtt_client.h"
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstring>
@@ -9,6 +10,7 @@
 #include <mosquitto.h>
 #include <mutex>
 #include <set>
+#include <thread>
 
 namespace plugtherm::edge::mqtt {
 
@@ -47,7 +49,14 @@ class MosquittoClient final : public Client {
   ~MosquittoClient() override {
     if (mosq_ == nullptr) return;
     mosquitto_disconnect(mosq_);
-    mosquitto_loop_stop(mosq_, true);
+    if (network_.joinable()) {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        stopping_ = true;
+      }
+      stop_cv_.notify_all();
+      network_.join();
+    }
     mosquitto_destroy(mosq_);
   }
 
@@ -59,7 +68,8 @@ class MosquittoClient final : public Client {
     mosquitto_connect_callback_set(mosq_, &OnConnect);
     mosquitto_disconnect_callback_set(mosq_, &OnDisconnect);
     mosquitto_message_callback_set(mosq_, &OnMessage);
-    mosquitto_reconnect_delay_set(mosq_, 1, 30, true);
+    // Our thread drives the loop (Network), so publishing from the agent's thread is safe.
+    mosquitto_threaded_set(mosq_, true);
     // Small messages at once: with Nagle's algorithm a command or a lockstep answer waits for
     // the peer's delayed ACK (about 40 ms each way).
     mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
@@ -73,10 +83,12 @@ class MosquittoClient final : public Client {
                                         o.will_payload.data(), 1, true);
       if (rc != MOSQ_ERR_SUCCESS) return Error("will", rc);
     }
-    // A broker that is not up yet is not an error: the network thread keeps trying.
+    // A broker that is not up yet, or refused (TLS), is not an error: the network thread keeps
+    // trying. A malformed host is.
     const int rc = mosquitto_connect_async(mosq_, o.broker.host.c_str(), o.broker.port, o.keepalive_s);
-    if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO) return Error("connect", rc);
-    if (int r = mosquitto_loop_start(mosq_); r != MOSQ_ERR_SUCCESS) return Error("network thread", r);
+    if (rc == MOSQ_ERR_INVAL || rc == MOSQ_ERR_NOMEM) return Error("connect", rc);
+    if (rc != MOSQ_ERR_SUCCESS) PushError(Error("connect", rc).message());
+    network_ = std::thread([this] { Network(); });
     return Status::Ok();
   }
 
@@ -129,6 +141,35 @@ class MosquittoClient final : public Client {
     return Status::IoError(fmt::format("mqtt {}: {}", what, rc == MOSQ_ERR_ERRNO ? std::strerror(errno) : mosquitto_strerror(rc)));
   }
 
+  // libmosquitto's own loop_forever gives up for good after a refused TLS handshake or a
+  // protocol error; a thermostat must not, so the loop and its reconnects (1 s, doubling to
+  // 30 s) are ours. Stopping wakes the back-off at once.
+  void Network() {
+    std::chrono::seconds delay(1);
+    for (;;) {
+      const int rc = mosquitto_loop(mosq_, 100, 1);
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        if (stopping_) return;
+        if (rc == MOSQ_ERR_SUCCESS) {
+          if (connected_) delay = std::chrono::seconds(1);
+          continue;
+        }
+        stop_cv_.wait_for(lock, delay, [this] { return stopping_; });
+        if (stopping_) return;
+      }
+      delay = std::min(delay * 2, std::chrono::seconds(30));
+      if (int r = mosquitto_reconnect(mosq_); r != MOSQ_ERR_SUCCESS && r != MOSQ_ERR_ERRNO) PushError(Error("reconnect", r).message());
+    }
+  }
+
+  void PushError(std::string line) {
+    Event e;
+    e.kind = Event::Kind::kError;
+    e.payload = std::move(line);
+    Push(std::move(e));
+  }
+
   // Bounded: an agent busy retraining must not let a chatty broker fill the memory. The oldest
   // message goes first; its topic will publish again.
   void Push(Event e) {
@@ -166,11 +207,7 @@ class MosquittoClient final : public Client {
     self->Push(std::move(e));
   }
   static void OnLog(struct mosquitto*, void* self_ptr, int level, const char* line) {
-    if (!(level & MOSQ_LOG_ERR) || line == nullptr) return;
-    Event e;
-    e.kind = Event::Kind::kError;
-    e.payload = line;
-    static_cast<MosquittoClient*>(self_ptr)->Push(std::move(e));
+    if ((level & MOSQ_LOG_ERR) && line != nullptr) static_cast<MosquittoClient*>(self_ptr)->PushError(line);
   }
   static void OnMessage(struct mosquitto*, void* self_ptr, const struct mosquitto_message* m) {
     Event e;
@@ -185,6 +222,9 @@ class MosquittoClient final : public Client {
   std::atomic<bool> connected_{false};
   std::mutex mu_;
   std::condition_variable cv_;
+  std::condition_variable stop_cv_;
+  bool stopping_ = false;  // under mu_
+  std::thread network_;
   std::deque<Event> events_;
   std::set<std::string> topics_;
 };

@@ -1,6 +1,6 @@
 // A small MQTT client for the edge agent, over libmosquitto (Debian's libmosquitto-dev).
 //
-// The network runs on libmosquitto's own thread. Its callbacks do nothing but queue an Event;
+// The network runs on the client's own thread. libmosquitto's callbacks do nothing but queue an Event;
 // the agent's loop takes events with Take/Wait, so no agent state is touched from that thread
 // and nothing throws through a callback. The client connects in the background and reconnects
 // on its own (1 s, backing off to 30 s) when the broker goes away; every subscription is

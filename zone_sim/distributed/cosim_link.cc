@@ -76,7 +76,10 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
   if (!o.mqtt_url.empty()) {
     auto broker = edge::mqtt::ParseBrokerUrl(o.mqtt_url);
     if (!broker.ok()) return broker.status();
-    auto client = edge::mqtt::Client::Start({*broker, fmt::format("plugtherm-sim-{}", getpid())});
+    edge::mqtt::ClientOptions options;
+    options.broker = *broker;
+    options.client_id = fmt::format("plugtherm-sim-{}", getpid());
+    auto client = edge::mqtt::Client::Start(options);
     if (!client.ok()) return client.status();
     link->mqtt_ = std::move(client).value();
     // The client subscribes again on every connect, so a subscribe that fails now is retried there.
