@@ -107,20 +107,27 @@ Status EdgeAgent::Start() {
   node_ = std::move(node).value();
   const std::string& zone = config_.zone_id;
   auto states = node_->MakeZoneReader<msg::ZoneState>(zone);
-  auto models = node_->MakeZoneReader<msg::ModelUpdate>(zone);
+  // With its own trainer the agent needs no model from anyone: nothing on the network can set it.
+  if (config_.trainer == TrainerMode::kRemote) {
+    auto models = node_->MakeZoneReader<msg::ModelUpdate>(zone);
+    if (!models.ok()) return models.status();
+    models_ = *models;
+    if (config_.security_dir.empty())
+      Log(config_, "warning: DDS-Security is off, so any host on this network can answer this agent's train requests "
+                   "with a model of its own; give --security a folder from deploy/security/make-pki.sh");
+  }
   auto marks = node_->MakeZoneReader<msg::BookWatermark>(zone);
   auto setpoints = node_->MakeWriter<msg::Setpoint>();
   auto transitions = node_->MakeWriter<msg::Transition>();
   auto requests = node_->MakeWriter<msg::TrainRequest>();
   auto status = node_->MakeWriter<msg::AgentStatus>();
   auto refusals = node_->MakeZoneReader<msg::TrainRefusal>(zone);
-  for (const Status& s : {states.status(), models.status(), marks.status(), setpoints.status(), transitions.status(),
+  for (const Status& s : {states.status(), marks.status(), setpoints.status(), transitions.status(),
                           requests.status(), status.status(), refusals.status()})
     if (!s.ok()) return s;
   refusals_ = *refusals;
   digest_ = control::LearningConfigDigest(config_.controller);
   states_ = *states;
-  models_ = *models;
   watermarks_ = *marks;
   setpoints_ = *setpoints;
   transitions_ = *transitions;
@@ -264,39 +271,29 @@ void EdgeAgent::PublishTransition(const control::Transition& t) {
   if (Status s = transitions_->Write(dds::ToMessage(t)); !s.ok()) Log(config_, "transition not sent: " + s.message());
 }
 
-std::optional<learning::QModel> EdgeAgent::Judge(const msg::ModelUpdate& u) {
-  auto model = AcceptModelUpdate(u, config_.zone_id, cycle_->model_version(), config_.controller.network);
-  if (model.ok()) return std::move(model).value();
+void EdgeAgent::RefuseModel(const msg::ModelUpdate& u, const std::string& writer, const Status& why) {
   ++rejected_models_;
-  Log(config_, "rejected " + model.status().message());
-  return std::nullopt;
+  Log(config_, fmt::format("refused {} (from writer {})", why.message(), writer));
 }
 
 void EdgeAgent::DrainModelUpdates() {
-  std::deque<msg::ModelUpdate> updates;
-  updates.swap(deferred_models_);
+  if (!models_) return;
   msg::ModelUpdate u;
-  // Another zone's share the topic; an answer to a request is taken by its retrain or is stale.
-  while (models_->Take(u))
-    if (u.zone_id() == config_.zone_id && u.request_id() == 0) updates.push_back(u);
-  for (const msg::ModelUpdate& update : updates) {
-    auto model = Judge(update);
-    if (!model) continue;
-    InstallModel(std::move(*model), update.version(), update.trained_up_to_seq());
-    if (Status s = book_->CommitStep(config_.zone_id, nullptr, -1, "", SaveState().text()); !s.ok())
-      Log(config_, "book: " + s.message());
-  }
+  std::string writer;
+  // No request is open between steps: whatever comes is unasked, or the late answer to a
+  // request already trained locally.
+  while (models_->Take(u, writer))
+    RefuseModel(u, writer, Status::InvalidArgument(fmt::format("model update version {} (request {}): no request of this agent is open",
+                                                              u.version(), u.request_id())));
 }
 
-std::optional<learning::QModel> EdgeAgent::TakeAnswer(uint64_t request_id) {
+std::optional<learning::QModel> EdgeAgent::TakeAnswer(const control::RetrainRequest& request) {
   msg::ModelUpdate u;
-  while (models_->Take(u)) {
-    if (u.zone_id() != config_.zone_id) continue;
-    if (u.request_id() != request_id) {
-      if (u.request_id() == 0) deferred_models_.push_back(u);
-      continue;
-    }
-    if (auto model = Judge(u)) return model;  // the cycle installs it as the retrain's result
+  std::string writer;
+  while (models_->Take(u, writer)) {
+    auto model = AcceptModelUpdate(u, request, config_.controller.network);
+    if (model.ok()) return std::move(model).value();  // the cycle installs it as the retrain's result
+    RefuseModel(u, writer, model.status());
   }
   return std::nullopt;
 }

@@ -14,8 +14,10 @@
 //
 // The remote retrain is one flow inside the step: send the request; wait for the answer to that
 // request id (or its refusal, or the timeout, then train locally), resending from memory the
-// transitions the trainer's watermarks ask for. Answers to other requests are stale and dropped;
-// a model pushed unasked (request id 0) waits until the step is over.
+// transitions the trainer's watermarks ask for. Every other ModelUpdate (a model pushed unasked,
+// an answer to another or an old request, a late one) is refused, counted in
+// AgentStatus.rejected_models and logged with its writer; with the embedded trainer the agent
+// does not read ModelUpdate at all (model_acceptance.h).
 #pragma once
 
 #include <atomic>
@@ -74,13 +76,13 @@ class EdgeAgent {
   msg::ZoneState WithHomeReadings(msg::ZoneState state);
   // A step of the agent's own timer (indoor_c read from a home source, no ZoneState).
   msg::ZoneState TimerState();
-  // Between steps: installs every acceptable ModelUpdate, those set aside during a retrain first.
+  // Between steps: refuses (counts and logs) every ModelUpdate, since none answers an open request.
   void DrainModelUpdates();
-  // During a retrain: the trainer's accepted answer to `request_id`, if it has come; any other
-  // update waits for DrainModelUpdates, so the model cannot change in the middle of a step.
-  std::optional<learning::QModel> TakeAnswer(uint64_t request_id);
+  // During a retrain: the trainer's accepted answer to `request`, if it has come; every other
+  // update is refused, so no writer but the one answering can change the agent's model.
+  std::optional<learning::QModel> TakeAnswer(const control::RetrainRequest& request);
   bool TakeRefusal(uint64_t request_id);
-  std::optional<learning::QModel> Judge(const msg::ModelUpdate& update);
+  void RefuseModel(const msg::ModelUpdate& update, const std::string& writer, const Status& why);
   // The one way a model becomes the agent's: set on the cycle and saved in the registry, so a
   // restart resumes the newest model whoever trained it.
   void InstallModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq);
@@ -97,7 +99,7 @@ class EdgeAgent {
   std::unique_ptr<storage::ModelRegistry> registry_;
   std::unique_ptr<dds::Node> node_;
   std::optional<dds::Reader<msg::ZoneState>> states_;
-  std::optional<dds::Reader<msg::ModelUpdate>> models_;
+  std::optional<dds::Reader<msg::ModelUpdate>> models_;  // a remote trainer only: embedded, none is read
   std::optional<dds::Reader<msg::BookWatermark>> watermarks_;
   std::optional<dds::Writer<msg::Setpoint>> setpoints_;
   std::optional<dds::Writer<msg::Transition>> transitions_;
@@ -106,7 +108,6 @@ class EdgeAgent {
   std::optional<dds::Writer<msg::AgentStatus>> status_;
   std::unique_ptr<RemoteRetrainer> remote_;
   std::unique_ptr<control::DecisionCycle> cycle_;
-  std::deque<msg::ModelUpdate> deferred_models_;  // arrived during a retrain, not yet judged
   uint64_t digest_ = 0;                           // LearningConfigDigest of config_.controller
   uint64_t rejected_models_ = 0;
   // Zone states and watermarks refused as received (dds::CheckReceived); AgentStatus reports

@@ -32,7 +32,7 @@ std::optional<learning::QModel> EdgeAgent::RemoteRetrainer::Ask(const control::R
   while (std::chrono::steady_clock::now() < deadline) {
     agent_.faults_.At("retrain", static_cast<int64_t>(r.request_id));
     agent_.models_->Wait(std::chrono::milliseconds(20));
-    if (auto answer = agent_.TakeAnswer(r.request_id)) return answer;
+    if (auto answer = agent_.TakeAnswer(r)) return answer;
     if (agent_.TakeRefusal(r.request_id)) {
       ++agent_.remote_refused_;
       return std::nullopt;

@@ -7,6 +7,7 @@
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <sstream>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -275,11 +276,21 @@ bool Writer<T>::WaitForReaders(int n, std::chrono::milliseconds timeout) const {
 
 template <typename T>
 bool Reader<T>::Take(T& out) {
+  std::string writer;
+  return Take(out, writer);
+}
+
+template <typename T>
+bool Reader<T>::Take(T& out, std::string& writer) {
   fdds::SampleInfo info;
   const WriterScopes* scopes = entity_->scopes;
   while (entity_->reader->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
-    if (scopes == nullptr || scopes->Allows(info.sample_identity.writer_guid(), out.zone_id())) return true;
+    if (scopes != nullptr && !scopes->Allows(info.sample_identity.writer_guid(), out.zone_id())) continue;
+    std::ostringstream guid;
+    guid << info.sample_identity.writer_guid();
+    writer = guid.str();
+    return true;
   }
   return false;
 }

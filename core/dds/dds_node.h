@@ -59,6 +59,8 @@ class Reader {
   // Takes the next valid sample, skipping disposals and, with security on, samples whose zone_id
   // is not among their writer's partitions; false when none is waiting.
   bool Take(T& out);
+  // The same, and `writer` names who wrote it (its GUID, for logs of refused samples).
+  bool Take(T& out, std::string& writer);
   // Blocks until a sample is unread or the timeout passes.
   bool Wait(std::chrono::milliseconds timeout);
   int MatchedWriters() const;

@@ -1,14 +1,17 @@
-// A real plugtherm-edge process on loopback, fed by this test over DDS: forged or corrupt
-// ModelUpdates (other zone, NaN weights, wrong shape, stale version, bad checksum) are refused
-// and counted, the last good model stays, and the agent keeps answering, also through a NaN
-// reading, always within its set-point bounds. Every model the agent installs, its own retrains
-// included, and its counters survive a kill -9; a trainer with other learning settings refuses at once.
+// A real plugtherm-edge process on loopback, fed by this test over DDS. A model comes only as the
+// answer to the agent's own request: with the embedded trainer nothing on the network installs
+// one; with a remote trainer an unsolicited model, an answer to another request, a version jump
+// and forged or corrupt answers (NaN weights, wrong shape, bad checksum) are refused, counted and
+// logged with their writer, the last good model stays, and the agent keeps answering, also
+// through a NaN reading, always within its set-point bounds. Every model the agent installs and
+// its counters survive a kill -9; a trainer with other learning settings refuses at once.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <thread>
 #include <zlib.h>
 
@@ -37,8 +40,8 @@ class ModelRejection : public ::testing::Test {
     models_.emplace(*node_->MakeWriter<msg::ModelUpdate>());
     setpoints_.emplace(*node_->MakeReader<msg::Setpoint>());
     status_.emplace(*node_->MakeReader<msg::AgentStatus>());
+    requests_.emplace(*node_->MakeReader<msg::TrainRequest>());
     ASSERT_TRUE(states_->WaitForReaders(1, std::chrono::seconds(20)));
-    ASSERT_TRUE(models_->WaitForReaders(1, std::chrono::seconds(20)));
   }
   void TearDown() override {
     agent_->Stop();
@@ -129,8 +132,37 @@ class ModelRejection : public ::testing::Test {
   }
 
   // An update that answers no request.
-  msg::ModelUpdate Update(uint64_t version, std::vector<uint8_t> bytes, const std::string& zone = kZone) {
+  static msg::ModelUpdate Update(uint64_t version, std::vector<uint8_t> bytes, const std::string& zone = kZone) {
     return dds::ToMessage(storage::StoredModel{zone, version, 0, std::move(bytes)}, 0);
+  }
+  // The answer a trainer gives to `r`.
+  static msg::ModelUpdate Answer(const msg::TrainRequest& r, std::vector<uint8_t> bytes) {
+    return dds::ToMessage(storage::StoredModel{kZone, r.base_version() + 1, r.up_to_seq(), std::move(bytes)}, r.request_id());
+  }
+  // Plays the trainer for the agent's next request: sends each of `forged(r)` once the agent has
+  // refused the one before (updates are latched, one per zone), then the true answer.
+  std::thread PlayTrainer(std::function<std::vector<msg::ModelUpdate>(const msg::TrainRequest&)> forged) {
+    return std::thread([this, forged] {
+      msg::TrainRequest r;
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
+      while (!requests_->Take(r) && std::chrono::steady_clock::now() < deadline) requests_->Wait(std::chrono::milliseconds(20));
+      const size_t before = Refusals();
+      size_t sent = 0;
+      for (const msg::ModelUpdate& u : forged(r)) {
+        EXPECT_TRUE(models_->Write(u).ok());
+        ++sent;
+        while (Refusals() < before + sent && std::chrono::steady_clock::now() < deadline)
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      EXPECT_TRUE(models_->Write(Answer(r, ValidModel(10))).ok());
+    });
+  }
+  // How many models the agent's log says it refused.
+  size_t Refusals() const {
+    const std::string log = Slurp(dir_ / "edge.log");
+    size_t n = 0;
+    for (size_t at = log.find("refused model update"); at != std::string::npos; at = log.find("refused model update", at + 1)) ++n;
+    return n;
   }
 
   // A model of the network a default plugtherm-edge runs (the nfq controller's).
@@ -151,47 +183,69 @@ class ModelRejection : public ::testing::Test {
   std::unique_ptr<dds::Node> node_;
   std::optional<dds::Writer<msg::ZoneState>> states_;
   std::optional<dds::Writer<msg::ModelUpdate>> models_;
+  std::optional<dds::Reader<msg::TrainRequest>> requests_;
   std::optional<dds::Reader<msg::Setpoint>> setpoints_;
   std::optional<dds::Reader<msg::AgentStatus>> status_;
   msg::Setpoint last_setpoint_;
 };
 
-TEST_F(ModelRejection, ForgedUpdatesAreRefusedAndTheLastGoodModelStays) {
+// With its own trainer the agent reads no ModelUpdate: a valid model for its zone, pushed by
+// any participant, is never installed (it was at once, version 999, before).
+TEST_F(ModelRejection, AnAgentWithItsOwnTrainerTakesNoModelFromTheNetwork) {
   int64_t step = 1;
   EXPECT_EQ(StepAgent(step++).model_version(), 0u);
+  ASSERT_TRUE(models_->Write(Update(999, ValidModel(1))).ok());
+  msg::AgentStatus st;
+  for (int i = 0; i < 20; ++i) st = StepAgent(step++);
+  EXPECT_EQ(st.model_version(), 0u) << "an unsolicited model was installed";
+  EXPECT_EQ(models_->MatchedReaders(), 0) << "the agent reads ModelUpdate with an embedded trainer";
+}
 
-  ASSERT_TRUE(models_->Write(Update(5, ValidModel(1))).ok());
+TEST_F(ModelRejection, ForgedUpdatesAreRefusedAndTheLastGoodModelStays) {
+  Launch({"--trainer", "remote", "--remote-timeout", "30"});
+  ASSERT_TRUE(models_->WaitForReaders(1, std::chrono::seconds(20)));
+  int64_t step = 1;
+  EXPECT_EQ(StepAgent(step++).model_version(), 0u);
+  // Unasked, between steps: refused and counted, whatever its version.
+  ASSERT_TRUE(models_->Write(Update(999, ValidModel(1))).ok());
   msg::AgentStatus st = StepAgent(step++);
-  for (int tries = 0; tries < 50 && st.model_version() != 5u; ++tries) st = StepAgent(step++);
-  ASSERT_EQ(st.model_version(), 5u) << "a valid update is accepted";
-  EXPECT_EQ(st.rejected_models(), 0u);
+  for (int tries = 0; tries < 50 && st.rejected_models() < 1; ++tries) st = StepAgent(step++);
+  EXPECT_EQ(st.rejected_models(), 1u);
+  EXPECT_EQ(st.model_version(), 0u) << "an unsolicited model was installed";
 
-  std::vector<msg::ModelUpdate> forged;
-  forged.push_back(Update(9, ValidModel(2), "some-other-zone"));  // not ours: ignored
-  auto nan = ValidModel(3);
-  const float bad = NAN;
-  std::memcpy(nan.data() + nan.size() - 8, &bad, 4);
-  Reseal(nan);
-  forged.push_back(Update(6, nan));
-  learning::QModel wide(learning::MlpShape{4, {20, 20}, 3});
-  forged.push_back(Update(7, learning::EncodeQModel(wide)));
-  forged.push_back(Update(5, ValidModel(4)));  // stale: not newer than 5
-  auto flipped = ValidModel(5);
-  flipped[flipped.size() / 2] ^= 0x10;
-  forged.push_back(Update(8, flipped));
-  // Updates are latched with a history of one per zone, so each is sent once the agent has
-  // judged the one before (it answers the steps in between).
-  ASSERT_TRUE(models_->Write(forged[0]).ok());
+  std::thread trainer = PlayTrainer([](const msg::TrainRequest& r) {
+    std::vector<msg::ModelUpdate> forged;
+    msg::ModelUpdate jump = Answer(r, ValidModel(2));
+    jump.version(r.base_version() + 1000);  // would lock later models out
+    forged.push_back(jump);
+    msg::ModelUpdate other = Answer(r, ValidModel(3));
+    other.request_id(r.request_id() + 1);  // not the open request
+    forged.push_back(other);
+    forged.push_back(Update(r.base_version() + 1, ValidModel(4)));  // unasked, during the retrain
+    auto nan = ValidModel(5);
+    const float bad = NAN;
+    std::memcpy(nan.data() + nan.size() - 8, &bad, 4);
+    Reseal(nan);
+    forged.push_back(Answer(r, nan));
+    learning::QModel wide(learning::MlpShape{4, {20, 20}, 3});
+    forged.push_back(Answer(r, learning::EncodeQModel(wide)));
+    auto flipped = ValidModel(6);
+    flipped[flipped.size() / 2] ^= 0x10;
+    forged.push_back(Answer(r, flipped));
+    return forged;
+  });
+  st = StepUntilRetrain(step);
+  trainer.join();
+  EXPECT_EQ(st.rejected_models(), 7u);
+  EXPECT_EQ(st.remote_answered(), 1);
+  EXPECT_EQ(st.remote_fallbacks(), 0);
+  EXPECT_EQ(st.model_version(), 1u) << "the true answer is the retrain's model";
+  const std::string log = Slurp(dir_ / "edge.log");
+  EXPECT_NE(log.find("the answer to request 1 is version 1 (from writer "), std::string::npos) << log;
+  EXPECT_NE(log.find("not this agent's open request 1"), std::string::npos) << log;
+  EXPECT_NE(log.find("warning: DDS-Security is off"), std::string::npos) << log;
   for (int i = 0; i < 5; ++i) st = StepAgent(step++);
-  EXPECT_EQ(st.rejected_models(), 0u) << "another zone's model is ignored, not counted";
-  for (size_t i = 1; i < forged.size(); ++i) {
-    ASSERT_TRUE(models_->Write(forged[i]).ok());
-    for (int tries = 0; tries < 50 && st.rejected_models() < i; ++tries) st = StepAgent(step++);
-    EXPECT_EQ(st.rejected_models(), i) << "forged update " << i;
-    EXPECT_EQ(st.model_version(), 5u);
-  }
-  EXPECT_EQ(st.model_version(), 5u);
-  EXPECT_EQ(st.rejected_models(), 4u);
+  EXPECT_EQ(st.model_version(), 1u);
   EXPECT_EQ(last_setpoint_.step(), step - 1) << "the agent kept deciding";
   EXPECT_GE(last_setpoint_.setpoint_c(), 20.0);
   EXPECT_LE(last_setpoint_.setpoint_c(), 27.0);
@@ -208,16 +262,20 @@ TEST_F(ModelRejection, ForgedUpdatesAreRefusedAndTheLastGoodModelStays) {
 }
 
 TEST_F(ModelRejection, RestartedAgentResumesFromItsBookAndModel) {
+  Launch({"--trainer", "remote", "--remote-timeout", "30"});
   int64_t step = 1;
-  ASSERT_TRUE(models_->Write(Update(3, ValidModel(7))).ok());
+  std::thread trainer = PlayTrainer([](const msg::TrainRequest&) { return std::vector<msg::ModelUpdate>(); });
+  StepUntilRetrain(step);
+  trainer.join();
   for (int i = 0; i < 10; ++i) StepAgent(step++);
   msg::AgentStatus before = StepAgent(step++);
-  for (int tries = 0; tries < 50 && before.model_version() != 3u; ++tries) before = StepAgent(step++);
-  ASSERT_EQ(before.model_version(), 3u);
+  ASSERT_EQ(before.model_version(), 1u);
+  ASSERT_EQ(before.remote_answered(), 1);
   ASSERT_GT(before.book_seq(), 5);
   KillAndRestartAgent();
   const msg::AgentStatus after = StepAgent(step + 5);
-  EXPECT_EQ(after.model_version(), 3u);
+  EXPECT_EQ(after.model_version(), 1u) << "the restarted agent lost the trainer's model";
+  EXPECT_EQ(after.remote_answered(), 1);
   EXPECT_EQ(after.retrains(), before.retrains());
   EXPECT_EQ(after.book_seq(), before.book_seq());  // nothing lost; the pending step is not replayed
   const msg::AgentStatus next = StepAgent(step + 6);
@@ -277,34 +335,6 @@ TEST_F(ModelRejection, TrainerAnswersItsOwnConfigAndRefusesAnother) {
   EXPECT_EQ(st.remote_fallbacks(), 1);
   const std::string text = Slurp(dir_ / "other-trainer.log");
   EXPECT_NE(text.find("of zone forge-zone refused: its learning configuration digest"), std::string::npos) << text;
-}
-
-// While it waits for its retrain, the agent takes only the answer to its own request: another
-// valid update (here a newer one) is installed after the step, not in the middle of the retrain,
-// where it made the answer look stale and the agent wait out its timeout. The test plays the trainer.
-TEST_F(ModelRejection, AnotherUpdateDuringARetrainWaitsForTheStepToEnd) {
-  auto requests = *node_->MakeReader<msg::TrainRequest>();
-  Launch({"--trainer", "remote", "--remote-timeout", "30"});
-  std::thread trainer([&] {
-    msg::TrainRequest r;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(40);
-    while (!requests.Take(r) && std::chrono::steady_clock::now() < deadline) requests.Wait(std::chrono::milliseconds(20));
-    EXPECT_TRUE(models_->Write(Update(50, ValidModel(9))).ok());  // answers no request
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // latched, one per zone: let it arrive first
-    const msg::ModelUpdate answer =
-        dds::ToMessage(storage::StoredModel{kZone, r.base_version() + 1, r.up_to_seq(), ValidModel(10)}, r.request_id());
-    EXPECT_TRUE(models_->Write(answer).ok());
-  });
-  int64_t step = 1;
-  const msg::AgentStatus retrained = StepUntilRetrain(step);
-  trainer.join();
-  EXPECT_EQ(retrained.remote_answered(), 1);
-  EXPECT_EQ(retrained.remote_fallbacks(), 0);
-  EXPECT_EQ(retrained.model_version(), 1u) << "the retrain's own answer is the step's model";
-  msg::AgentStatus st = StepAgent(step++);
-  for (int tries = 0; tries < 20 && st.model_version() != 50u; ++tries) st = StepAgent(step++);
-  EXPECT_EQ(st.model_version(), 50u) << "the other update is installed after the step";
-  EXPECT_EQ(st.rejected_models(), 0u);
 }
 
 }  // namespace
