@@ -87,7 +87,12 @@ void Use(const msg::TrainRequest& m) {
 }
 void Use(const msg::ModelUpdate& m) {
   const auto shape = control::PresetConfig(control::ControllerVariant::kNfq).network;
-  (void)edge::AcceptModelUpdate(m, "zone0", 0, shape);
+  control::RetrainRequest open;  // the open request a fuzzed answer must match
+  open.zone_id = "zone0";
+  open.request_id = m.request_id();
+  open.base_version = m.version() - 1;
+  open.up_to_seq = m.trained_up_to_seq();
+  (void)edge::AcceptModelUpdate(m, open, shape);
 }
 void Use(const msg::TrainRefusal& m) { (void)dds::CheckReceived(m); }
 void Use(const msg::AgentStatus& m) { (void)dds::CheckReceived(m); }
