@@ -18,6 +18,8 @@ add_library(plugtherm_core STATIC
   control/decision_cycle.cc
   control/action_selector.cc
   control/response_model.cc
+  control/manual_hold.cc
+  control/occupant_preference.cc
   control/setpoint_source.cc
   control/reading_rules.cc
   control/features.cc

@@ -242,13 +242,15 @@ control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control:
     manual_c_.reset();
     SaveSettings();
   }
+  control::Decision d;
   if (mode_ == HvacMode::kOff) {
-    control::Decision d = cycle.StepManual(obs, cycle.setpoint_c());
+    d = cycle.StepManual(obs, cycle.setpoint_c());
     d.hvac_on = false;
-    return d;
+  } else {
+    d = manual_c_ ? cycle.StepManual(obs, *manual_c_) : cycle.Step(obs);
   }
-  if (manual_c_) return cycle.StepManual(obs, *manual_c_);
-  return cycle.Step(obs);
+  learnt_preference_ = cycle.preference();  // a manual change just closed may have moved it
+  return d;
 }
 
 void HomeLink::SendSetpoint(const SetpointCommand& c) {
@@ -291,6 +293,7 @@ void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
                       {"mode", ToString(mode_)},
                       {"preset", PresetName(tradeoff_)},
                       {"tradeoff", tradeoff_},
+                      {"learnt_preference", learnt_preference_},
                       {"epsilon", Num(s.epsilon())},
                       {"model_version", s.model_version()},
                       {"last_retrain_time_s", s.last_retrain_time_s()},

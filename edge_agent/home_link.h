@@ -79,6 +79,7 @@ class HomeLink {
   std::optional<double> manual_c_;
   LocalSeconds manual_until_ = 0;
   double tradeoff_;
+  double learnt_preference_ = 0;  // the cycle's, after the last decision
   bool tradeoff_applied_ = true;  // false: a restored preset still to be set on the cycle
   uint64_t rejected_commands_ = 0;
   uint64_t rejected_payloads_ = 0;

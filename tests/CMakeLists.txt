@@ -14,6 +14,7 @@ add_executable(plugtherm-unit-tests
   ../core/control/rules_test.cc
   ../core/control/retrainer_test.cc
   ../core/control/decision_cycle_test.cc
+  ../core/control/occupant_preference_test.cc
   ../core/control/action_selector_test.cc
   ../core/control/response_model_test.cc
   ../core/control/nfq_rules_test.cc

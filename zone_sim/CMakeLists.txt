@@ -24,6 +24,7 @@ add_library(plugtherm_sim STATIC
   controllers/controller_factory.cc
   controllers/nfq_zone_controller.cc
   controllers/oracle_controller.cc
+  occupants/occupant.cc
 )
 find_package(Threads REQUIRED)
 # The physics, the controllers and the in-process runs: no Fast DDS (nor MQTT) here.

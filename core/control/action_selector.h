@@ -39,6 +39,8 @@ struct SelectorInput {
   Action guard_away = Action::kKeep;
   // What the learner has measured of the house's PMV response (may be untrained).
   const ResponseModel* response = nullptr;
+  // What the occupants want: the PMV offset of the rule's target (control/occupant_preference.h).
+  double preference = 0;
 };
 
 struct Selection {
@@ -63,10 +65,10 @@ Selection SelectAction(const ControllerConfig& config, const SelectorInput& in, 
 // target, when it beats keeping by more than the margin (by anything outside the dead band);
 // without, the dead band on the predicted PMV, and a move only when predicted to land nearer.
 Action RuleMove(const ControllerConfig& config, const learning::StateVector& state, double pmv, double setpoint_c,
-                LocalSeconds now, uint8_t allowed, const ResponseModel* response);
+                LocalSeconds now, uint8_t allowed, const ResponseModel* response, double preference = 0);
 
-// The trade-off's PMV target of the rule at `now`.
-double RuleTarget(const ControllerConfig& config, LocalSeconds now);
+// The trade-off's PMV target of the rule at `now`, moved by the occupants' learnt preference.
+double RuleTarget(const ControllerConfig& config, LocalSeconds now, double preference = 0);
 
 // The lowest Q among the allowed actions; ties go to the first (keep before a move).
 Action Greedy(const learning::QValues& q, uint8_t allowed);

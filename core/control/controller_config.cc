@@ -72,6 +72,7 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.anticipate = true;
   c.anticipate_margin = 0.05;
   c.network_decides = false;
+  c.learn_preference = true;
   return c;
 }
 

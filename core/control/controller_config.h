@@ -91,6 +91,8 @@ struct ControllerConfig {
   bool network_decides = true;
   // Between the network's decisions the rule acts (true) or the set-point is kept (false).
   bool rule_between_decisions = false;
+  // The rule's target follows what the occupants set by hand (control/occupant_preference.h).
+  bool learn_preference = false;
   bool retrain_on_terminal = true;     // (paper) retrain after every terminal cost
   bool terminals_end_episodes = true;  // (paper) a terminal's target is not bootstrapped
   // Added to the standardised cost of a step that ends with |PMV| > comfort_limit, so the

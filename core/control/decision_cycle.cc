@@ -1,5 +1,7 @@
 #include "core/control/decision_cycle.h"
 
+#include "core/control/occupant_preference.h"
+
 #include <algorithm>
 #include <fmt/format.h>
 
@@ -52,6 +54,7 @@ Result<std::unique_ptr<DecisionCycle>> DecisionCycle::Create(ControllerConfig co
     if (!loaded.ok()) return loaded.status();
     cycle->transitions_ = std::move(loaded).value();
     cycle->cost_ = ReplayCostModel(cycle->transitions_, cycle->config_.tradeoff);
+    cycle->preference_ = LearnedPreference(cycle->config_, cycle->transitions_);
     if (!cycle->transitions_.empty()) {
       cycle->next_seq_ = cycle->transitions_.back().seq + 1;
       cycle->setpoint_c_ = cycle->config_.bounds.Clamp(cycle->transitions_.back().setpoint_c);
@@ -112,7 +115,13 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   if (book_ != nullptr && options_.append_to_book) d.storage_status = Persist(t);
   if (options_.on_transition) options_.on_transition(t);
   d.transition_recorded = true;
-  if (t.manual) return t.terminal;  // no action of ours to evaluate
+  if (t.manual) {
+    // A person's change teaches what they want; the whole book is read again so the preference
+    // stays the one function of it that a restart computes.
+    if (transitions_.size() > 1 && ManualChange(&transitions_[transitions_.size() - 2], t) != 0)
+      preference_ = LearnedPreference(config_, transitions_);
+    return t.terminal;  // no action of ours to evaluate
+  }
 
   const Action next_best = Greedy(q_next, AllowedActions(config_, t.setpoint_c));
   const float cost = static_cast<float>(StepCost(config_, cost_, t.energy_kwh, t.next_pmv));
@@ -162,6 +171,7 @@ Status DecisionCycle::SetTradeoff(double tradeoff) {
   if (!(tradeoff >= 0 && tradeoff <= 1)) return Status::InvalidArgument(fmt::format("tradeoff {} outside 0..1", tradeoff));
   config_.tradeoff = tradeoff;
   cost_.set_tradeoff(tradeoff);
+  preference_ = LearnedPreference(config_, transitions_);
   last_trained_day_ = std::numeric_limits<int64_t>::min();
   return Status::Ok();
 }
@@ -227,6 +237,7 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   in.guard_hold_until = guard_hold_until_;
   in.guard_away = guard_away_;
   in.response = &response_;
+  in.preference = preference_;
   const Selection sel = SelectAction(config_, in, rng_);
   if (sel.guard_started) {
     guard_hold_until_ = sel.guard_hold_until;

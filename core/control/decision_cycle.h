@@ -115,6 +115,8 @@ class DecisionCycle {
   const std::vector<Transition>& transitions() const { return transitions_; }
   const ControllerConfig& config() const { return config_; }
   const ResponseModel& response_model() const { return response_; }
+  // The PMV offset of the rule's target learnt from the occupants' manual changes.
+  double preference() const { return preference_; }
 
   // Everything the cycle would otherwise lose in a crash, beside its book and its model: the
   // pending decision, exploration, the random generator, counters, the guard's hold and the
@@ -175,6 +177,7 @@ class DecisionCycle {
   Action guard_away_ = Action::kKeep;  // the move the guard's hold forbids
   double setpoint_c_;
   ResponseModel response_;  // refitted with every retrain, on the same transitions
+  double preference_ = 0;   // LearnedPreference of the book, updated at each manual change
   CycleStats stats_;
 };
 

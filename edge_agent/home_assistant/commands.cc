@@ -31,17 +31,4 @@ Result<Preset> ParsePreset(const std::string& payload, const std::vector<Preset>
   return Status::InvalidArgument(fmt::format("unknown preset '{}'", payload.substr(0, 64)));
 }
 
-LocalSeconds ManualTargetEnd(LocalSeconds now, double hold_hours, const control::ControllerConfig& config) {
-  const LocalSeconds by_hours = now + static_cast<LocalSeconds>(std::llround(hold_hours * 3600));
-  // The next hour boundary at which an unoccupied hour turns occupied.
-  LocalSeconds hour_start = now - (now % 3600 + 3600) % 3600;
-  for (int i = 0; i < 7 * 24; ++i) {
-    const LocalSeconds next = hour_start + 3600;
-    if (next >= by_hours) break;
-    if (!config.IsOccupiedHour(ToCivil(hour_start).hour) && config.IsOccupiedHour(ToCivil(next).hour)) return next;
-    hour_start = next;
-  }
-  return by_hours;
-}
-
 }  // namespace plugtherm::edge

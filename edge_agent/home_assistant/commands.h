@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/control/controller_config.h"
+#include "core/control/manual_hold.h"
 #include "core/util/status.h"
 #include "edge_agent/home_assistant/discovery.h"
 
@@ -24,8 +25,7 @@ inline constexpr char kNoPreset[] = "none";
 // controller's own, from the TOML).
 Result<Preset> ParsePreset(const std::string& payload, const std::vector<Preset>& presets, double configured_tradeoff);
 
-// When a manual target set at `now` (local seconds) ends: after hold_hours, or at the start of
-// the next occupied period if that comes first (the schedule is the controller's).
-LocalSeconds ManualTargetEnd(LocalSeconds now, double hold_hours, const control::ControllerConfig& config);
+// A manual target's end: control::ManualTargetEnd (core/control/manual_hold.h).
+using control::ManualTargetEnd;
 
 }  // namespace plugtherm::edge

@@ -102,6 +102,9 @@ std::vector<MqttMessage> DiscoveryMessages(const std::string& zone_id, const HaT
   const SensorSpec sensors[] = {
       {"sensor", "pmv", "PMV", "pmv", {{"state_class", "measurement"}, {"suggested_display_precision", 2}}},
       {"sensor", "setpoint_source", "Set-point source", "source", {}},
+      // What it learnt from the manual changes: the PMV the occupants feel neutral at.
+      {"sensor", "learnt_preference", "Learnt preference (PMV)", "learnt_preference",
+       {{"state_class", "measurement"}, {"suggested_display_precision", 1}}},
       {"sensor", "epsilon", "Exploration rate", "epsilon", {{"state_class", "measurement"}, {"entity_category", "diagnostic"}}},
       {"sensor", "model_version", "Model version", "model_version", {{"entity_category", "diagnostic"}}},
       {"sensor", "last_retrain", "Last retrain", "last_retrain_time_s", {{"entity_category", "diagnostic"}}},

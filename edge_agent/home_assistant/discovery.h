@@ -5,7 +5,7 @@
 // Topics under base = "plugtherm/<zone_id>" (configurable):
 //   base/availability   "online" / "offline" (retained; "offline" is the agent's last will)
 //   base/state          retained JSON after every decision: indoor_c, indoor_rh_pct, pmv,
-//                       setpoint_c, source, mode, preset, epsilon, model_version,
+//                       setpoint_c, source, mode, preset, learnt_preference, epsilon, model_version,
 //                       last_retrain_time_s, trainer_reachable, holding, hold_reason,
 //                       rejected_readings, rejected_commands, manual_until_s
 //   base/mode, base/target_c, base/current_c, base/current_rh, base/preset  (retained, plain)
@@ -48,8 +48,8 @@ struct MqttMessage {
 // last. Lossy, which is why it is only a default_entity_id; unique ids keep ZoneIdToken's form.
 std::string EntityIdSlug(const std::string& text);
 
-// Retained discovery configs: one climate entity and sensors for PMV, set-point source, epsilon,
-// model version, last retrain, trainer reachable and holding.
+// Retained discovery configs: one climate entity and sensors for PMV, set-point source, learnt
+// preference, epsilon, model version, last retrain, trainer reachable and holding.
 std::vector<MqttMessage> DiscoveryMessages(const std::string& zone_id, const HaTopics& topics,
                                            const HomeAssistantConfig& ha, const control::SetpointBounds& bounds,
                                            const std::string& sw_version);

@@ -185,7 +185,7 @@ TEST_F(HomeMqtt, AnnouncesItselfToHomeAssistant) {
   EXPECT_TRUE(ha_->WaitFor(Topic("/availability"), [](const std::string& p) { return p == "online"; }));
   EXPECT_TRUE(ha_->WaitFor(Topic("/mode"), [](const std::string& p) { return p == "auto"; }));
   EXPECT_TRUE(ha_->WaitFor(Topic("/preset"), [](const std::string& p) { return p == "balanced"; }));
-  for (const char* object : {"setpoint_source", "epsilon", "model_version", "last_retrain"})
+  for (const char* object : {"setpoint_source", "learnt_preference", "epsilon", "model_version", "last_retrain"})
     EXPECT_TRUE(ha_->WaitFor(std::string("homeassistant/sensor/plugtherm_living__room/") + object + "/config",
                              [this](const std::string& p) { return json::parse(p)["state_topic"] == Topic("/state"); })) << object;
   for (const char* object : {"trainer_reachable", "holding"})
@@ -253,6 +253,7 @@ TEST_F(HomeMqtt, ReadingsInSetpointOutCommandsChecked) {
   ASSERT_FALSE(s.is_null()) << Log();
   EXPECT_TRUE(s["manual_until_s"].is_null());
   EXPECT_NE(Log().find("manual target 24.5 C ended; learning resumes"), std::string::npos);
+  EXPECT_TRUE(s["learnt_preference"].is_number());
 
   // Mode off: the valve is switched off at once and stays off at every step (Home Assistant's
   // Off means the device is off); the agent keeps recording.

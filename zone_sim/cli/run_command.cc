@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <fmt/format.h>
 #include <memory>
 #include <thread>
@@ -36,6 +37,7 @@ struct RunArgs {
   bool resume = false;
   std::string child_prefix;
   std::string security;
+  std::optional<double> occupant_preference;
 };
 
 // What makes two distributed runs the same run: every argument that changes a result.
@@ -70,6 +72,12 @@ int RunRunCommand(const RunArgs& a) {
   o.config.tradeoff = a.tradeoff;
   o.config.seed = a.seed;
   o.record_trajectory = !a.csv.empty();
+  if (a.occupant_preference) {
+    o.occupant.emplace();
+    o.occupant->preference = *a.occupant_preference;
+  }
+  if (o.occupant && (a.distributed || !a.mqtt.empty()))
+    return Fail(Status::InvalidArgument("run: --occupant-preference runs in-process (the occupant turns the simulator's own thermostat)"));
   distributed::CosimOptions cosim;
   cosim.mqtt_url = a.mqtt;
   cosim.state_dir = a.state_dir;
@@ -117,6 +125,9 @@ void RegisterRunCommand(CLI::App& app) {
       ->check(plugtherm::cli::kCount);
   cmd->add_option("--days", args->days, "only the first N days of the season")->check(CLI::Range(1, 92));
   cmd->add_option("--json", args->json, "KPIs as JSON")->required();
+  cmd->add_option("--occupant-preference", args->occupant_preference,
+                  "an occupant per zone who feels neutral at this PMV (e.g. 0.4: likes it warm) and changes the set-point by hand")
+      ->check(plugtherm::cli::kFiniteNumber);
   cmd->add_option("--csv", args->csv, "every step of zone 0 as CSV");
   cmd->add_flag("--distributed", args->distributed,
                 "run a trainer and one plugtherm-edge per zone as processes over DDS, in lockstep");

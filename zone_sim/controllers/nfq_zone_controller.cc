@@ -17,7 +17,8 @@ Result<std::unique_ptr<NfqZoneController>> NfqZoneController::Create(const contr
 
 ControllerCommand NfqZoneController::Decide(const StepContext& ctx) {
   clock_.Set(ctx.now);
-  const control::Decision d = cycle_->Step(ctx.observation);
+  const control::Decision d =
+      ctx.manual_setpoint_c ? cycle_->StepManual(ctx.observation, *ctx.manual_setpoint_c) : cycle_->Step(ctx.observation);
   ControllerCommand cmd;
   cmd.hvac = d.hvac_on ? zone::HvacCommand::Setpoint(d.setpoint_c) : zone::HvacCommand::Off();
   cmd.setpoint_c = d.hvac_on ? d.setpoint_c : NAN;
@@ -29,7 +30,7 @@ ControllerCommand NfqZoneController::Decide(const StepContext& ctx) {
 
 ControllerStats NfqZoneController::stats() const {
   const control::CycleStats& s = cycle_->stats();
-  return {s.retrains, s.terminal_events, s.MeanSquaredTd()};
+  return {s.retrains, s.terminal_events, s.MeanSquaredTd(), cycle_->preference()};
 }
 
 }  // namespace plugtherm::sim::controllers

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct StepContext {
   const zone::Zone* zone = nullptr;
   const zone::Drivers* drivers = nullptr;
   const std::vector<int>* people = nullptr;  // per step, the whole run
+  // A person holds this set-point by hand (sim::occupants): controllers with a manual path obey
+  // it as they obey a Home Assistant target.
+  std::optional<double> manual_setpoint_c;
 };
 
 struct ControllerCommand {
@@ -35,6 +39,7 @@ struct ControllerStats {
   int64_t retrains = 0;
   int64_t terminal_events = 0;
   double msatd = 0;  // mean squared TD error
+  double preference = 0;  // the occupants' preference it learnt (control/occupant_preference.h)
 };
 
 class ZoneController {

@@ -41,6 +41,23 @@ nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {
   }
   nlohmann::json per_zone = nlohmann::json::array();
   for (const Kpis& k : r.per_zone) per_zone.push_back(ToJson(k));
+  if (!r.occupants.empty()) {
+    // Zone by zone, each with its own occupant; the totals are their sums and means.
+    std::vector<int64_t> weeks(r.occupants.front().overrides_per_week.size(), 0);
+    double own = 0;
+    for (size_t i = 0; i < r.occupants.size() && i < per_zone.size(); ++i) {
+      const occupants::OccupantReport& o = r.occupants[i];
+      per_zone[i]["overrides_per_week"] = o.overrides_per_week;
+      per_zone[i]["occupant_mean_abs_own_pmv"] = o.mean_abs_own_pmv;
+      per_zone[i]["learnt_preference"] = r.learnt_preference[i];
+      for (size_t w = 0; w < weeks.size() && w < o.overrides_per_week.size(); ++w) weeks[w] += o.overrides_per_week[w];
+      own += o.mean_abs_own_pmv / static_cast<double>(r.occupants.size());
+    }
+    j["occupant_preference"] = r.occupants.front().preference;
+    j["overrides_per_week"] = weeks;
+    j["occupant_mean_abs_own_pmv"] = own;
+    j["learnt_preference"] = r.learnt_preference.front();
+  }
   j["per_zone"] = per_zone;
   return j;
 }

@@ -43,6 +43,8 @@ struct ZoneRun {
   Kpis kpis;
   double abs_pmv_sum = 0;
   int64_t over_05 = 0, over_075 = 0;
+  std::optional<occupants::Occupant> occupant;
+  double last_setpoint_c = 0;  // the thermostat's last set-point, what the occupant turns
 };
 
 // The warm-up weeks before scoring hold the zone in a wide comfort band, so that every controller
@@ -54,6 +56,7 @@ void AccumulateComfort(ZoneRun& z, const zone::ZoneStepResult& r, const building
                        const control::ComfortAssumptions& comfort, int month, bool summer) {
   auto pmv = comfort.Pmv(r.air_c, r.relative_humidity_pct, r.mean_radiant_c, month);
   const double a = control::AbsPmvOrWorst(pmv);
+  if (z.occupant) z.occupant->Feel(pmv.ok() ? *pmv : NAN);
   z.abs_pmv_sum += a;
   z.over_05 += a > 0.5;
   z.over_075 += a > 0.75;
@@ -152,7 +155,8 @@ Result<std::vector<ZoneRun>> MakeZones(const RunOptions& o, const std::vector<Zo
     zone::Zone zone(b, 21.0);
     if (b.hvac.seasonal) zone.set_mode(o.season == Season::kWinter ? zone::HvacMode::kHeatingOnly : zone::HvacMode::kCoolingOnly);
     zones.push_back(ZoneRun{zone, std::move(controller).value(), DrawPeople(b, drivers, setup.config.seed ^ 0x9e3779b9ULL), 0.0,
-                            Kpis{}, 0.0, 0, 0});
+                            Kpis{}, 0.0, 0, 0, std::nullopt, setup.config.bounds.Clamp(21.0)});
+    if (o.occupant) zones.back().occupant.emplace(*o.occupant, kYearStart + SeasonStartSecond(o.season));
   }
   return zones;
 }
@@ -185,6 +189,10 @@ class SeasonZones final : public SteppedZones {
     ctx.zone = &z.zone;
     ctx.drivers = &drivers_;
     ctx.people = &z.people;
+    if (z.occupant && ctx.occupied) {
+      auto pmv = config_.comfort.Pmv(z.zone.air_c(), z.zone.relative_humidity_pct(), z.zone.mean_radiant_c(), ToCivil(ctx.now).month);
+      ctx.manual_setpoint_c = z.occupant->Judge(ctx.now, pmv.ok() ? *pmv : NAN, z.last_setpoint_c, config_);
+    }
     z.controller->Submit(ctx);
   }
 
@@ -207,6 +215,7 @@ class SeasonZones final : public SteppedZones {
     z.last_energy = r.electricity_kwh;
     if (warmup) return Status::Ok();
     z.kpis.energy_kwh += r.electricity_kwh;
+    if (std::isfinite(cmd.setpoint_c)) z.last_setpoint_c = cmd.setpoint_c;
     if (occupied) AccumulateComfort(z, r, *o_.building, config_.comfort, civil.month, o_.season == Season::kSummer);
     if (occupied && control::IsNetworkSource(cmd.source)) ++z.kpis.network_decisions;
     if (occupied && cmd.source == control::SetpointSource::kNetwork) ++z.kpis.network_departures;
@@ -286,6 +295,12 @@ Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& o) {
   // Every controller's settings pass the controller's rule, the rule-based ones too (their
   // tradeoff is reported), and the controller's period is the simulator's step.
   if (Status s = control::ValidateControllerConfig(config); !s.ok()) return Status::InvalidArgument("run: " + s.message());
+  if (o.occupant) {
+    if (o.controller.kind != controllers::ControllerSpec::Kind::kNfq)
+      return Status::InvalidArgument("run: an occupant changes the set-point through a learning controller's manual path "
+                                     "(nfq, nfq-paper, pmv-rule or nfq-network), not " + o.controller.text);
+    if (Status s = CheckRanges({{"occupant_preference", o.occupant->preference, -1.5, 1.5}}, "run"); !s.ok()) return s;
+  }
   if (config.period_s != kStepSeconds)
     return Status::InvalidArgument(
         fmt::format("run: period_s = {} but the simulator steps {} s (set period_s = {})", config.period_s, kStepSeconds, kStepSeconds));
@@ -325,6 +340,9 @@ Result<RunResult> RunSeason(const RunOptions& o, ControllerHost* host) {
   for (ZoneRun& z : zones) {
     Finish(z, *o.building);
     result.per_zone.push_back(z.kpis);
+    if (!z.occupant) continue;
+    result.occupants.push_back(z.occupant->Report((timeline.days + 6) / 7));
+    result.learnt_preference.push_back(z.controller->stats().preference);
   }
   result.total = Total(zones, *o.building);
   result.wall_seconds = SecondsSince(wall_start);

@@ -8,12 +8,14 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/control/controller_config.h"
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/controllers/controller_factory.h"
+#include "zone_sim/occupants/occupant.h"
 #include "zone_sim/weather/weather_series.h"
 
 namespace plugtherm::sim::experiment {
@@ -38,6 +40,8 @@ struct RunOptions {
   control::ControllerConfig config;  // tradeoff, seed etc. for nfq and oracle; hours follow the building
   std::string book_dir;              // NFQ books as files here; empty: in memory
   bool record_trajectory = false;    // every step of zone 0
+  // One occupant per zone who changes the set-point by hand (learning controllers only).
+  std::optional<occupants::OccupantSpec> occupant;
   std::function<void(int day, int days)> progress;  // called after each simulated day
 };
 
@@ -80,6 +84,9 @@ struct RunResult {
   bool distributed = false;  // set by the distributed runner, with the two counts below
   int setpoint_misses = 0;   // distributed runs: steps a zone's agent did not answer in time
   int restarts = 0;          // distributed runs: processes restarted after dying
+  // With an occupant: what each zone's did, and the preference its controller learnt.
+  std::vector<occupants::OccupantReport> occupants;
+  std::vector<double> learnt_preference;
 };
 
 // One zone of a run: its id and its controller's settings (the run's, with the building's

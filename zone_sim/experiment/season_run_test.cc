@@ -83,19 +83,28 @@ TEST(SeasonRun, LearningRunIsDeterministicAndSeeded) {
 
 // The shipped default over four winter weeks at tr = 0 (comfort alone: J is mean |PMV| over
 // the RBCs' mean, so mean |PMV| ranks the runs), against its own rule alone.
-RunResult DefaultRun(control::ControllerConfig config, const std::string& controller) {
+// `days` of the Athens office's winter, seed 1, with `controller` at `config`.
+RunOptions AthensWinter(int days, const std::string& controller, control::ControllerConfig config) {
   RunOptions o;
   o.building = &Athens().building;
   o.weather = &Athens().weather;
   o.season = Season::kWinter;
-  o.days = 28;
+  o.days = days;
   o.seed = 1;
   o.controller = *controllers::ParseControllerSpec(controller);
-  config.tradeoff = 0;
-  o.config = config;
+  o.config = std::move(config);
+  return o;
+}
+
+RunResult Run(const RunOptions& o) {
   auto r = RunSeason(o);
   EXPECT_TRUE(r.ok()) << r.status().ToString();
   return r.ok() ? std::move(r).value() : RunResult{};
+}
+
+RunResult DefaultRun(control::ControllerConfig config, const std::string& controller) {
+  config.tradeoff = 0;
+  return Run(AthensWinter(28, controller, config));
 }
 
 TEST(SeasonRun, TheShippedDefaultLearnsBeyondItsRule) {
@@ -111,6 +120,35 @@ TEST(SeasonRun, TheShippedDefaultLearnsBeyondItsRule) {
   const RunResult unlearned = DefaultRun(off, "nfq");
   EXPECT_EQ(unlearned.total.mean_abs_pmv, rule.total.mean_abs_pmv);
   EXPECT_EQ(unlearned.total.energy_kwh, rule.total.energy_kwh);
+}
+
+// Eight winter weeks with an occupant who likes it cooler than neutral (PMV -0.4) and turns the
+// dial when uncomfortable: the shipped default learns from their changes, so by weeks 7-8 they
+// have stopped, and they are more comfortable on their own scale than with the same controller
+// ignoring them (learn_preference off).
+RunResult OccupiedRun(bool learn) {
+  control::ControllerConfig config = control::PresetConfig(control::ControllerVariant::kNfq);
+  config.learn_preference = learn;
+  RunOptions o = AthensWinter(56, "nfq", config);
+  o.occupant.emplace();
+  o.occupant->preference = -0.4;
+  return Run(o);
+}
+
+TEST(SeasonRun, TheDefaultLearnsWhatItsOccupantWants) {
+  const RunResult learnt = OccupiedRun(true);
+  const RunResult ignored = OccupiedRun(false);
+  ASSERT_EQ(learnt.occupants.size(), 1u);
+  const auto& weeks = learnt.occupants[0].overrides_per_week;
+  const auto& ignored_weeks = ignored.occupants[0].overrides_per_week;
+  ASSERT_EQ(weeks.size(), 8u);
+  const int64_t early = weeks[0] + weeks[1], late = weeks[6] + weeks[7];
+  EXPECT_GT(early, 0);
+  EXPECT_LE(10 * late, 3 * early) << "weeks 1-2: " << early << " changes, weeks 7-8: " << late;
+  EXPECT_LT(late, ignored_weeks[6] + ignored_weeks[7]);
+  EXPECT_LT(learnt.occupants[0].mean_abs_own_pmv, ignored.occupants[0].mean_abs_own_pmv);
+  EXPECT_LT(learnt.learnt_preference[0], 0);
+  EXPECT_EQ(ignored.learnt_preference[0], 0);
 }
 
 TEST(SeasonRun, SeveralZonesEachWithItsOwnController) {
@@ -203,6 +241,20 @@ TEST(SeasonRun, RejectsBadOptions) {
   EXPECT_FALSE(controllers::ParseControllerSpec("rbc:hot").ok());
   EXPECT_FALSE(controllers::ParseControllerSpec("pid").ok());
   EXPECT_FALSE(ParseSeason("spring").ok());
+  RunOptions fixed;
+  fixed.building = &Athens().building;
+  fixed.weather = &Athens().weather;
+  fixed.days = 1;
+  fixed.controller = *controllers::ParseControllerSpec("rbc:21");
+  fixed.occupant.emplace();
+  Status s = RunSeason(fixed).status();
+  EXPECT_NE(s.message().find("manual path"), std::string::npos) << s.ToString();
+  RunOptions far = fixed;
+  far.controller = *controllers::ParseControllerSpec("nfq");
+  far.config = control::PresetConfig(control::ControllerVariant::kNfq);
+  far.occupant->preference = 2;
+  s = RunSeason(far).status();
+  EXPECT_NE(s.message().find("occupant_preference = 2 outside -1.5..1.5"), std::string::npos) << s.ToString();
 }
 
 // Every controller's settings pass the controller's rule, the rule-based ones' too, and the
