@@ -282,15 +282,19 @@ void EdgeAgent::DrainModelUpdates() {
   std::string writer;
   // No request is open between steps: whatever comes is unasked, or the late answer to a
   // request already trained locally.
-  while (models_->Take(u, writer))
+  while (models_->Take(u, writer)) {
+    // The same answer again, from a trainer that got the request twice: already installed.
+    if (u.request_id() == last_answered_.first && u.version() == last_answered_.second) continue;
     RefuseModel(u, writer, Status::InvalidArgument(fmt::format("model update version {} (request {}): no request of this agent is open",
                                                               u.version(), u.request_id())));
+  }
 }
 
 std::optional<learning::QModel> EdgeAgent::TakeAnswer(const control::RetrainRequest& request) {
   msg::ModelUpdate u;
   std::string writer;
   while (models_->Take(u, writer)) {
+    if (u.request_id() == last_answered_.first && u.version() == last_answered_.second) continue;  // a duplicate, installed
     auto model = AcceptModelUpdate(u, request, config_.controller.network);
     if (model.ok()) return std::move(model).value();  // the cycle installs it as the retrain's result
     RefuseModel(u, writer, model.status());

@@ -25,6 +25,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "core/control/decision_cycle.h"
 #include "core/dds/dds_node.h"
@@ -110,6 +111,7 @@ class EdgeAgent {
   std::unique_ptr<control::DecisionCycle> cycle_;
   uint64_t digest_ = 0;                           // LearningConfigDigest of config_.controller
   uint64_t rejected_models_ = 0;
+  std::pair<uint64_t, uint64_t> last_answered_{0, 0};  // request id and version of the last answer taken
   // Zone states and watermarks refused as received (dds::CheckReceived); AgentStatus reports
   // them with the readings the cycle rejected.
   uint64_t refused_samples_ = 0;

@@ -61,7 +61,12 @@ class ModelRejection : public ::testing::Test {
   }
 
   void StartTrainer(const std::string& name, const std::vector<std::string>& extra) {
+    // Refusals are volatile: one written before the agent has matched the trainer is lost and
+    // the agent waits out its timeout. The test's own reader of them sees a trainer come and go
+    // about when the agent does, so it paces the starts (a fixed sleep flaked under load).
+    if (!trainer_refusals_) trainer_refusals_.emplace(*node_->MakeReader<msg::TrainRefusal>());
     if (trainer_) trainer_->Stop();
+    WaitForTrainerWriters(0);
     std::vector<std::string> args{PLUGTHERM_TRAINER_BIN, "--domain", std::to_string(kDomain), "--state-dir",
                                   (dir_ / name).string()};
     args.insert(args.end(), extra.begin(), extra.end());
@@ -72,7 +77,14 @@ class ModelRejection : public ::testing::Test {
     while (Slurp(dir_ / (name + ".log")).find("serving learning configuration digest") == std::string::npos &&
            std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    WaitForTrainerWriters(1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  void WaitForTrainerWriters(int n) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (trainer_refusals_->MatchedWriters() != n && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    ASSERT_EQ(trainer_refusals_->MatchedWriters(), n);
   }
 
   static std::string Slurp(const std::filesystem::path& file) {
@@ -184,6 +196,7 @@ class ModelRejection : public ::testing::Test {
   std::optional<dds::Writer<msg::ZoneState>> states_;
   std::optional<dds::Writer<msg::ModelUpdate>> models_;
   std::optional<dds::Reader<msg::TrainRequest>> requests_;
+  std::optional<dds::Reader<msg::TrainRefusal>> trainer_refusals_;
   std::optional<dds::Reader<msg::Setpoint>> setpoints_;
   std::optional<dds::Reader<msg::AgentStatus>> status_;
   msg::Setpoint last_setpoint_;
