@@ -236,6 +236,12 @@ Status ReadHomeKeys(const toml::table& top, TomlKeys& k, const std::string& path
     h.home_assistant = true;
     if (Status s = ReadHomeAssistantKeys(*t, path, h.ha); !s.ok()) return s;
   }
+  if (const toml::table* t = SubTable(top, k, "safety")) {
+    TomlKeys sk(*t, path, "safety");
+    sk.Number("stale_fallback_minutes", h.safety.stale_fallback_minutes, 0.01, 1440);
+    sk.Number("frost_protection_c", h.safety.frost_protection_c, control::kSetpointLowestC, 15);
+    if (Status s = sk.Finish(); !s.ok()) return s;
+  }
   return Status::Ok();
 }
 

@@ -10,13 +10,14 @@
 #include "core/util/toml_keys.h"
 #include "edge_agent/home_assistant/discovery.h"
 #include "edge_agent/outputs/setpoint_sink.h"
+#include "edge_agent/safety/safety_guard.h"
 #include "edge_agent/sources/source_config.h"
 
 namespace plugtherm::edge {
 
 // ---- The agent in a real home: sensors, outputs, Home Assistant over MQTT ----------------
 // Tables [mqtt], [readings] (and [readings.<reading>]), [setpoint.mqtt], [setpoint.exec],
-// [home_assistant]; all optional: without them the agent hears and drives DDS only.
+// [home_assistant], [safety]; all optional: without them the agent hears and drives DDS only.
 struct MqttConfig {
   std::string url;            // "mqtt://host:port" or "mqtts://host:port" (TLS); empty: no MQTT
   std::string client_id;      // empty: plugtherm-<zone_id>
@@ -40,6 +41,7 @@ struct HomeConfig {
   double exec_timeout_s = kDefaultExecTimeoutS;  // [setpoint.exec] timeout_s: a longer run is killed
   bool home_assistant = false;    // [home_assistant] present (needs [mqtt])
   HomeAssistantConfig ha;
+  SafetyConfig safety;            // [safety]
 };
 
 enum class TrainerMode { kEmbedded, kRemote };

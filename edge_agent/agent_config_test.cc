@@ -95,6 +95,8 @@ TEST(AgentConfig, TheHomeExampleLoadsAndValidates) {
   EXPECT_TRUE(c.home.home_assistant);
   EXPECT_EQ(c.home.ha.manual_hold_hours, 3);
   ASSERT_EQ(c.home.ha.presets.size(), 3u);
+  EXPECT_EQ(c.home.safety.stale_fallback_minutes, 30);
+  EXPECT_EQ(c.home.safety.frost_protection_c, 7);
 }
 
 // Each home value is refused where it is read, naming its key.
@@ -118,6 +120,9 @@ TEST(AgentConfig, HomeValuesAreCheckedAndNamed) {
       {"[home_assistant.presets]\nnone = 0.5\n", "'none' is Home Assistant's own"},
       {"[home_assistant.presets]\neco = 1.5\n", "home_assistant.presets.eco"},
       {"[home_assistant]\nmanual_hold_hours = 0\n", "home_assistant.manual_hold_hours"},
+      {"[safety]\nstale_fallback_minutes = 0\n", "safety.stale_fallback_minutes = 0 is outside"},
+      {"[safety]\nfrost_protection_c = 2\n", "safety.frost_protection_c = 2 is outside 5..15"},
+      {"[safety]\nfrost = 7\n", "unknown key safety.frost"},
   };
   for (const auto& [text, expected] : cases) {
     AgentConfig c;

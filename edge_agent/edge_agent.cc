@@ -406,6 +406,9 @@ void EdgeAgent::HandleState(const msg::ZoneState& state) {
   if (d.retrained) InstallModel(cycle_->model(), cycle_->model_version(), cycle_->transitions().back().seq);
   if (d.input_status.ok()) hold_reason_.clear();
   else if (hold_reason_.empty()) hold_reason_ = d.input_status.message();
+  // A safe state (a dead sensor, frost) is what the device does now: AgentStatus says so first.
+  if (home_ && !home_->safety_reason().empty())
+    hold_reason_ = hold_reason_.empty() ? home_->safety_reason() : home_->safety_reason() + "; " + hold_reason_;
   if (!hold_reason_.empty()) Log(config_, "holding: " + hold_reason_);
   CommitStep(state, d);
   if (config_.lockstep) faults_.At("answer", state.step());

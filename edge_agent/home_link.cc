@@ -36,6 +36,7 @@ HomeLink::HomeLink(const AgentConfig& config, LogFn log)
       log_(std::move(log)),
       topics_(BaseTopic(config)),
       readings_(config.home.readings, DefaultMaxAge(config)),
+      safety_(config.home.safety),
       tradeoff_(config.controller.tradeoff) {}
 
 HomeLink::~HomeLink() {
@@ -250,6 +251,10 @@ control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control:
     d = manual_c_ ? cycle.StepManual(obs, *manual_c_) : cycle.Step(obs);
   }
   learnt_preference_ = cycle.preference();  // a manual change just closed may have moved it
+  const bool cooling = config_.controller.comfort.IsSummer(ToCivil(local_now).month);
+  d = safety_.Apply(d, obs, local_now, cooling, mode_ == HvacMode::kOff);
+  if (!safety_.reason().empty() && safety_.reason() != last_safety_log_) log_(safety_.reason());
+  last_safety_log_ = safety_.reason();
   return d;
 }
 
@@ -294,6 +299,7 @@ void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
                       {"preset", PresetName(tradeoff_)},
                       {"tradeoff", tradeoff_},
                       {"learnt_preference", learnt_preference_},
+                      {"safe_state", safety_.reason().empty() ? nlohmann::json(nullptr) : nlohmann::json(safety_.reason())},
                       {"epsilon", Num(s.epsilon())},
                       {"model_version", s.model_version()},
                       {"last_retrain_time_s", s.last_retrain_time_s()},

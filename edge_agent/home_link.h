@@ -24,6 +24,7 @@
 #include "edge_agent/home_assistant/user_settings.h"
 #include "edge_agent/mqtt/mqtt_client.h"
 #include "edge_agent/outputs/setpoint_sink.h"
+#include "edge_agent/safety/safety_guard.h"
 #include "edge_agent/sources/reading_set.h"
 
 namespace plugtherm::edge {
@@ -52,6 +53,8 @@ class HomeLink {
   // Sends the decision to the sinks (unless mode is off) and the agent's state to MQTT.
   void Publish(const control::Decision& d, const msg::AgentStatus& status);
   uint64_t rejected_commands() const { return rejected_commands_; }
+  // Why the last decision was overridden for safety (a dead sensor, frost); empty: it was not.
+  const std::string& safety_reason() const { return safety_.reason(); }
   HvacMode mode() const { return mode_; }
 
  private:
@@ -73,6 +76,7 @@ class HomeLink {
   LogFn log_;
   HaTopics topics_;
   ReadingSet readings_;
+  SafetyGuard safety_;
   std::unique_ptr<mqtt::Client> client_;
   std::vector<std::unique_ptr<SetpointSink>> sinks_;
   HvacMode mode_ = HvacMode::kAuto;
@@ -85,6 +89,7 @@ class HomeLink {
   uint64_t rejected_payloads_ = 0;
   int64_t next_step_wall_s_ = 0;
   std::deque<msg::ZoneState> zone_states_;
+  std::string last_safety_log_;  // each safety reason logged once as it starts
   // Of the last decision: what an immediate manual set-point or Off answers and shows.
   int64_t last_step_ = 0;
   LocalSeconds last_local_ = 0;

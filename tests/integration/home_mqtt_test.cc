@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "core/control/comfort_assumptions.h"
 #include "core/storage/transitions_book.h"
 #include "edge_agent/mqtt/mqtt_client.h"
 #include "tests/integration/mosquitto_broker.h"
@@ -109,7 +111,7 @@ class HomeMqtt : public ::testing::Test {
 
   void WriteSensor(const std::string& file, const std::string& text) { std::ofstream(iio_ / file) << text; }
 
-  void StartAgent(double manual_hold_hours) {
+  void StartAgent(double manual_hold_hours, const std::string& extra_toml = "") {
     std::ofstream(dir_ / "edge.toml") << "zone_id = \"" << kZone << "\"\n"
         << "domain_id = " << kDomain << "\n"
         << "state_dir = \"" << (dir_ / "state").string() << "\"\n"
@@ -122,7 +124,7 @@ class HomeMqtt : public ::testing::Test {
         << "[readings.outdoor_c]\nsource = \"mqtt\"\ntopic = \"test/outdoor\"\nfield = \"temperature\"\nmax_age_s = 4\n"
         << "[readings.solar_w_m2]\nsource = \"constant\"\nvalue = 0\n"
         << "[setpoint.mqtt]\ntopic = \"test/trv/set\"\npayload = '{\"current_heating_setpoint\": {setpoint}, \"system_mode\": \"{mode}\"}'\n"
-        << "[home_assistant]\nname = \"Living room\"\nmanual_hold_hours = " << manual_hold_hours << "\n";
+        << "[home_assistant]\nname = \"Living room\"\nmanual_hold_hours = " << manual_hold_hours << "\n" << extra_toml;
     agent_ = std::make_unique<sim::distributed::ChildProcess>(
         "plugtherm-edge", std::vector<std::string>{PLUGTHERM_EDGE_BIN, "--config", (dir_ / "edge.toml").string()},
         (dir_ / "edge.log").string());
@@ -325,6 +327,32 @@ TEST_F(HomeMqtt, HoldsThroughAVanishedSensorAndABrokerRestart) {
 
   kill(agent_->pid(), SIGKILL);
   EXPECT_TRUE(ha_->WaitFor(Topic("/availability"), [](const std::string& p) { return p == "offline"; }, 90));
+}
+
+// A sensor that dies does not leave the heat pump on a stale set-point for ever: after
+// stale_fallback_minutes the valve goes to the safe state (heating: the frost set-point; the
+// cooling months: off), the state and AgentStatus say so, and the readings coming back end it.
+TEST_F(HomeMqtt, ADeadSensorEndsInASafeState) {
+  StartAgent(4, "[safety]\nstale_fallback_minutes = 0.05\nfrost_protection_c = 7\n");  // 3 s
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["holding"] == false; }).is_null()) << Log();
+  std::filesystem::remove(iio_ / "in_temp_input");
+  json s = ha_->WaitState([](const json& j) { return j["safe_state"].is_string(); });
+  ASSERT_FALSE(s.is_null()) << Log();
+  EXPECT_NE(s["safe_state"].get<std::string>().find("readings missing for"), std::string::npos) << s.dump();
+  EXPECT_NE(s["hold_reason"].get<std::string>().find("safe state"), std::string::npos) << s.dump();
+  const time_t now = time(nullptr);
+  struct tm local {};
+  localtime_r(&now, &local);
+  const bool cooling = control::ComfortAssumptions{}.IsSummer(local.tm_mon + 1);
+  EXPECT_TRUE(ha_->WaitFor("test/trv/set", [cooling](const std::string& p) {
+    const json v = json::parse(p);
+    return cooling ? v["system_mode"] == "off" : v["current_heating_setpoint"] == 7.0 && v["system_mode"] == "heat";
+  }, 10)) << ha_->Last("test/trv/set");
+  WriteSensor("in_temp_input", "21500\n");
+  OutdoorReports();
+  s = ha_->WaitState([](const json& j) { return j["holding"] == false && j["safe_state"].is_null(); });
+  ASSERT_FALSE(s.is_null()) << Log();
+  EXPECT_NE(Log().find("safe state"), std::string::npos);
 }
 
 // A person's mode and preset survive a kill -9: the restarted agent keeps a device that was
