@@ -72,7 +72,10 @@ add_test(NAME cli.sim_commands COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${PROJECT_SOURCE_DIR}/zone_sim/data
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_out -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_cli_test.cmake)
 
-# Integration: real processes over DDS on loopback, each test on its own domain.
+# Integration: real processes over DDS on loopback, each test on its own domain: the one rule
+# for them (100..232, one test source each, never the 1..99 a run without --domain draws from
+# its pid) is checked over every test source.
+add_test(NAME meta.test_domains COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/meta/test_domains.sh ${PROJECT_SOURCE_DIR})
 set(SIM_DATA ${PROJECT_SOURCE_DIR}/zone_sim/data)
 # Past the rule's two days, so that the learnt response model decides (MODEL_DECIDES).
 add_test(NAME integration.lockstep_equality COMMAND ${CMAKE_COMMAND}
@@ -88,9 +91,9 @@ add_test(NAME integration.lockstep_network COMMAND ${CMAKE_COMMAND}
 add_test(NAME integration.lockstep_paper COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=178 -DDAYS=2 -DCONTROLLER=nfq-paper
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_paper -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
-# With DDS-Security: encryption and access control change no result (DDS domain 203).
+# With DDS-Security: encryption and access control change no result (DDS domain 206).
 add_test(NAME integration.lockstep_security COMMAND ${CMAKE_COMMAND}
-  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=203 -DDAYS=2 -DMAKE_PKI=${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=206 -DDAYS=2 -DMAKE_PKI=${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_security -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 add_test(NAME integration.trainer_kill COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/process_kill.sh
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_trainer_kill 172 trainer)
@@ -249,7 +252,7 @@ add_test(NAME cli.version COMMAND ${CMAKE_COMMAND} -DPROGRAMS=$<TARGET_FILE:plug
   -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/version_test.cmake)
 # Every bad value of issue 12 through the real programs: non-zero exit, the value named.
 add_test(NAME cli.bad_values COMMAND ${CMAKE_COMMAND} -DSIM=$<TARGET_FILE:plugtherm-sim> -DEDGE=$<TARGET_FILE:plugtherm-edge>
-  -DDASH=$<TARGET_FILE:plugtherm-dash> -DDATA=${PROJECT_SOURCE_DIR}/zone_sim/data -DDOMAIN=183
+  -DDASH=$<TARGET_FILE:plugtherm-dash> -DDATA=${PROJECT_SOURCE_DIR}/zone_sim/data -DDOMAIN=189
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_bad_values -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_values_test.cmake)
 # Cyclone DDS 0.10 against live plugtherm processes: every topic, both directions (domains 200, 201).
 add_subdirectory(interop)

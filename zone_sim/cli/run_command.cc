@@ -135,7 +135,7 @@ void RegisterRunCommand(CLI::App& app) {
                   "distributed, the simulator acting as the house over this MQTT broker (mqtt://HOST:PORT): "
                   "readings and set-points on MQTT, the trainer on DDS");
   cmd->add_option("--state-dir", args->state_dir, "distributed: books, models and logs of the processes");
-  cmd->add_option("--domain", args->domain, "distributed: DDS domain id (default: from the process id)")
+  cmd->add_option("--domain", args->domain, "distributed: DDS domain id (default: 1..99 from the process id; tests use 100..232)")
       ->check(dds::kDomainIdFlag);
   cmd->add_flag("--resume", args->resume,
                 "distributed: continue the run that --state-dir holds (a state dir that holds a run is refused without it)");

@@ -52,7 +52,8 @@ Status AwaitStateDirFree(const std::string& dir, std::chrono::seconds limit) {
 
 Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options, const std::vector<AgentLaunch>& agents) {
   CosimOptions o = options;
-  if (o.domain_id < 0) o.domain_id = 100 + static_cast<int>(getpid() % 120);
+  // 1..99: never a test's domain (tests/meta/test_domains.sh), so a run beside ctest meets none.
+  if (o.domain_id < 0) o.domain_id = 1 + static_cast<int>(getpid() % 99);
   if (o.state_dir.empty()) o.state_dir = fmt::format("/tmp/plugtherm-cosim-{}", getpid());
   if (Status s = ClaimStateDir(o); !s.ok()) return s;
   std::unique_ptr<CosimLink> link(new CosimLink(o));
