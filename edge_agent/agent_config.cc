@@ -242,6 +242,13 @@ Status ReadHomeKeys(const toml::table& top, TomlKeys& k, const std::string& path
     sk.Number("frost_protection_c", h.safety.frost_protection_c, control::kSetpointLowestC, 15);
     if (Status s = sk.Finish(); !s.ok()) return s;
   }
+  if (const toml::table* t = SubTable(top, k, "device")) {
+    TomlKeys dk(*t, path, "device");
+    dk.String("running_topic", h.device.running_topic, true);
+    dk.String("running_field", h.device.running_field);
+    dk.Number("rated_power_w", h.device.rated_power_w, 0, 100000);
+    if (Status s = dk.Finish(); !s.ok()) return s;
+  }
   return Status::Ok();
 }
 
@@ -253,6 +260,7 @@ Status ValidateHomeConfig(const HomeConfig& h) {
   if (!h.zone_state_topic.empty() && !mqtt) return Status::InvalidArgument("edge: readings.zone_state_topic needs [mqtt] url");
   if (!h.setpoint_topic.empty() && !mqtt) return Status::InvalidArgument("edge: [setpoint.mqtt] needs [mqtt] url");
   if (h.home_assistant && !mqtt) return Status::InvalidArgument("edge: [home_assistant] needs [mqtt] url");
+  if (!h.device.running_topic.empty() && !mqtt) return Status::InvalidArgument("edge: [device] running_topic needs [mqtt] url");
   return Status::Ok();
 }
 

@@ -11,13 +11,14 @@
 #include "edge_agent/home_assistant/discovery.h"
 #include "edge_agent/outputs/setpoint_sink.h"
 #include "edge_agent/safety/safety_guard.h"
+#include "edge_agent/sources/running_state.h"
 #include "edge_agent/sources/source_config.h"
 
 namespace plugtherm::edge {
 
 // ---- The agent in a real home: sensors, outputs, Home Assistant over MQTT ----------------
 // Tables [mqtt], [readings] (and [readings.<reading>]), [setpoint.mqtt], [setpoint.exec],
-// [home_assistant], [safety]; all optional: without them the agent hears and drives DDS only.
+// [home_assistant], [safety], [device]; all optional: without them the agent hears and drives DDS only.
 struct MqttConfig {
   std::string url;            // "mqtt://host:port" or "mqtts://host:port" (TLS); empty: no MQTT
   std::string client_id;      // empty: plugtherm-<zone_id>
@@ -42,6 +43,7 @@ struct HomeConfig {
   bool home_assistant = false;    // [home_assistant] present (needs [mqtt])
   HomeAssistantConfig ha;
   SafetyConfig safety;            // [safety]
+  DeviceConfig device;            // [device]: what the device reports of itself
 };
 
 enum class TrainerMode { kEmbedded, kRemote };

@@ -123,6 +123,8 @@ TEST(AgentConfig, HomeValuesAreCheckedAndNamed) {
       {"[safety]\nstale_fallback_minutes = 0\n", "safety.stale_fallback_minutes = 0 is outside"},
       {"[safety]\nfrost_protection_c = 2\n", "safety.frost_protection_c = 2 is outside 5..15"},
       {"[safety]\nfrost = 7\n", "unknown key safety.frost"},
+      {"[device]\nrated_power_w = 1500\n", "device.running_topic"},
+      {"[device]\nrunning_topic = \"t\"\nrated_power_w = -1\n", "device.rated_power_w = -1 is outside"},
   };
   for (const auto& [text, expected] : cases) {
     AgentConfig c;

@@ -37,7 +37,17 @@ HomeLink::HomeLink(const AgentConfig& config, LogFn log)
       topics_(BaseTopic(config)),
       readings_(config.home.readings, DefaultMaxAge(config)),
       safety_(config.home.safety),
-      tradeoff_(config.controller.tradeoff) {}
+      tradeoff_(config.controller.tradeoff) {
+  for (const ReadingSourceConfig& r : config.home.readings) metered_ |= r.reading == control::Reading::kEnergyKwh;
+}
+
+Status HomeLink::FillReadings(control::Observation& obs, int64_t wall_s) {
+  Status s = readings_.Fill(obs, wall_s);
+  const double running_s = device_.TakeRunningSeconds(wall_s);
+  if (!metered_ && device_.known() && config_.home.device.rated_power_w > 0)
+    obs.energy_kwh = config_.home.device.rated_power_w / 1000.0 * running_s / 3600.0;
+  return s;
+}
 
 HomeLink::~HomeLink() {
   // A clean stop says so; a crash leaves it to the last will.
@@ -67,6 +77,7 @@ Result<std::unique_ptr<HomeLink>> HomeLink::Create(const AgentConfig& config, Lo
     // subscribe now is retried there rather than failing the agent.
     for (const std::string& t : link->readings_.Topics()) (void)link->client_->Subscribe(t);
     if (!h.zone_state_topic.empty()) (void)link->client_->Subscribe(h.zone_state_topic);
+    if (!h.device.running_topic.empty()) (void)link->client_->Subscribe(h.device.running_topic);
     if (h.home_assistant)
       for (const std::string* t : {&link->topics_.mode_set, &link->topics_.target_set, &link->topics_.preset_set})
         (void)link->client_->Subscribe(*t);
@@ -159,6 +170,12 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
       Refuse(e.topic, state.status());
     }
     return;
+  }
+  if (e.topic == config_.home.device.running_topic) {
+    if (Status s = device_.Offer(e.payload, config_.home.device.running_field, wall_s); !s.ok()) {
+      ++rejected_payloads_;
+      Refuse(e.topic, s);
+    }
   }
   if (Status s = readings_.Offer(e.topic, e.payload, wall_s); !s.ok()) {
     ++rejected_payloads_;
@@ -315,7 +332,12 @@ void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
   PublishRetained(topics_.state, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   if (!config_.home.home_assistant) return;
   PublishRetained(topics_.target, fmt::format("{:.1f}", d.setpoint_c));
-  PublishRetained(topics_.action, HvacAction(command, s.indoor_c()));
+  // What the device says it does, when it says; else what the agent's command and the room imply.
+  const char* action = !device_.known()    ? HvacAction(command, s.indoor_c())
+                       : device_.running() ? (command.cooling ? "cooling" : "heating")
+                       : command.hvac_on   ? "idle"
+                                           : "off";
+  PublishRetained(topics_.action, action);
   if (std::isfinite(s.indoor_c())) PublishRetained(topics_.current_c, fmt::format("{:.2f}", s.indoor_c()));
   if (std::isfinite(s.indoor_rh_pct())) PublishRetained(topics_.current_rh, fmt::format("{:.1f}", s.indoor_rh_pct()));
 }

@@ -46,8 +46,10 @@ class HomeLink {
   // Whether steps come over MQTT (a simulated house): the agent's loop then waits on MQTT.
   bool StatesOverMqtt() const { return !config_.home.zone_state_topic.empty(); }
   void WaitForEvent(std::chrono::milliseconds timeout) { client_->Wait(timeout); }
-  // Overlays the configured readings; the problems, if any (the fields are then NaN).
-  Status FillReadings(control::Observation& obs, int64_t wall_s) { return readings_.Fill(obs, wall_s); }
+  // Overlays the configured readings; the problems, if any (the fields are then NaN). Without
+  // an energy reading, a device that reports its running state and has a rated power gives the
+  // step's energy as time running x rated power.
+  Status FillReadings(control::Observation& obs, int64_t wall_s);
   // The step under the current mode and manual target.
   control::Decision Decide(control::DecisionCycle& cycle, const control::Observation& obs, LocalSeconds local_now);
   // Sends the decision to the sinks (unless mode is off) and the agent's state to MQTT.
@@ -77,6 +79,8 @@ class HomeLink {
   HaTopics topics_;
   ReadingSet readings_;
   SafetyGuard safety_;
+  RunningState device_;
+  bool metered_ = false;  // an energy reading is configured
   std::unique_ptr<mqtt::Client> client_;
   std::vector<std::unique_ptr<SetpointSink>> sinks_;
   HvacMode mode_ = HvacMode::kAuto;

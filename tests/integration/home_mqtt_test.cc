@@ -137,6 +137,17 @@ class HomeMqtt : public ::testing::Test {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   }
   std::string Topic(const char* leaf) { return std::string(kBase) + leaf; }
+  // Stops the agent and reads its book (empty, with a failure, when it cannot be read).
+  std::vector<control::Transition> StopAndReadBook() {
+    agent_->Stop();
+    agent_.reset();
+    auto book = storage::TransitionsBook::Open((dir_ / "state" / "book.sqlite").string());
+    EXPECT_TRUE(book.ok()) << book.status().ToString();
+    if (!book.ok()) return {};
+    auto ts = (*book)->Load(kZone);
+    EXPECT_TRUE(ts.ok());
+    return ts.ok() ? std::move(ts).value() : std::vector<control::Transition>{};
+  }
 
   static constexpr int kDomain = 184;
   std::filesystem::path dir_, iio_;
@@ -275,15 +286,10 @@ TEST_F(HomeMqtt, ReadingsInSetpointOutCommandsChecked) {
   EXPECT_EQ(ha_->Last(Topic("/action")), "off");
   EXPECT_EQ(s["hvac_on"], false);
 
-  agent_->Stop();
-  agent_.reset();
   // The manual steps are in the book, marked; the agent's own are not.
-  auto book = storage::TransitionsBook::Open((dir_ / "state" / "book.sqlite").string());
-  ASSERT_TRUE(book.ok()) << book.status().ToString();
-  auto ts = (*book)->Load(kZone);
-  ASSERT_TRUE(ts.ok());
+  const std::vector<control::Transition> ts = StopAndReadBook();
   int manual = 0, manual_245 = 0, own = 0;
-  for (const auto& t : *ts) {
+  for (const auto& t : ts) {
     manual += t.manual;
     manual_245 += t.manual && t.setpoint_c == 24.5;
     own += !t.manual;
@@ -353,6 +359,36 @@ TEST_F(HomeMqtt, ADeadSensorEndsInASafeState) {
   s = ha_->WaitState([](const json& j) { return j["holding"] == false && j["safe_state"].is_null(); });
   ASSERT_FALSE(s.is_null()) << Log();
   EXPECT_NE(Log().find("safe state"), std::string::npos);
+}
+
+// A radiator valve that reports its running state (zigbee2mqtt) and no energy: Home Assistant's
+// action follows the valve, and the book's energy is time running x the rated power.
+TEST_F(HomeMqtt, TheDeviceSaysWhatItDoesAndWhatItUses) {
+  StartAgent(4, "[device]\nrunning_topic = \"test/trv\"\nrunning_field = \"running_state\"\nrated_power_w = 3600\n");
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["holding"] == false; }).is_null()) << Log();
+  ha_->Publish("test/trv", R"({"running_state": "heat", "local_temperature": 21.5})", true);
+  EXPECT_TRUE(ha_->WaitFor(Topic("/action"), [](const std::string& p) { return p == "heating"; })) << Log();
+  // Steps with the outdoor sensor kept fresh (its limit is 4 s): the book_seq `more` steps on.
+  auto steps_on = [this](int64_t more) {
+    const int64_t from = ha_->WaitState([](const json&) { return true; })["book_seq"].get<int64_t>();
+    for (int i = 0; i < 20; ++i) {
+      OutdoorReports();
+      if (!ha_->WaitState([&](const json& j) { return j["book_seq"].get<int64_t>() >= from + more; }, 1).is_null()) return from;
+    }
+    ADD_FAILURE() << "the agent did not step:\n" << Log();
+    return from;
+  };
+  steps_on(4);
+  ha_->Publish("test/trv", R"({"running_state": "idle"})", true);
+  EXPECT_TRUE(ha_->WaitFor(Topic("/action"), [](const std::string& p) { return p == "idle"; })) << Log();
+  steps_on(1);  // the step that held both states
+  const int64_t idle_from = steps_on(3);
+  ha_->Publish("test/trv", "garbage", true);
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["rejected_payloads"] == 1; }).is_null()) << Log();
+  double running_kwh = 0, idle_kwh = 0;
+  for (const auto& t : StopAndReadBook()) (t.seq > idle_from ? idle_kwh : running_kwh) += t.energy_kwh;
+  EXPECT_GT(running_kwh, 0.001) << "3.6 kW for a few 1 s steps";  // 1 Wh a second
+  EXPECT_EQ(idle_kwh, 0.0);
 }
 
 // A person's mode and preset survive a kill -9: the restarted agent keeps a device that was
