@@ -1,6 +1,7 @@
 #include "edge_agent/home_assistant/commands.h"
 
 #include <gtest/gtest.h>
+#include <map>
 #include <set>
 #include <nlohmann/json.hpp>
 
@@ -59,6 +60,36 @@ TEST(HaDiscovery, EveryEntityIsUniqueAndTwoZonesNeverShareOne) {
   EXPECT_EQ(topics.size(), count);
   EXPECT_TRUE(topics.count("homeassistant/climate/plugtherm_a__b/thermostat/config"));
   EXPECT_TRUE(topics.count("homeassistant/climate/plugtherm_a_b/thermostat/config"));
+}
+
+// Every key of every discovery payload is one Home Assistant's MQTT schemas know (their key
+// names, from homeassistant/components/mqtt: climate.py's platform schema, sensor.py's and
+// binary_sensor.py's, and the entity keys every platform shares): the discovery schema drops
+// any other key silently (vol.REMOVE_EXTRA), so a misspelt one would be lost without a word.
+TEST(HaDiscovery, EveryKeyIsOneHomeAssistantsSchemaKnows) {
+  const std::set<std::string> shared = {"name", "unique_id", "default_entity_id", "device", "availability_topic",
+                                        "payload_available", "payload_not_available", "entity_category", "icon", "qos",
+                                        "json_attributes_topic", "enabled_by_default", "encoding"};
+  const std::map<std::string, std::set<std::string>> platform = {
+      {"climate",
+       {"mode_state_topic", "mode_command_topic", "modes", "temperature_state_topic", "temperature_command_topic",
+        "current_temperature_topic", "current_humidity_topic", "preset_mode_state_topic", "preset_mode_command_topic",
+        "preset_modes", "action_topic", "min_temp", "max_temp", "temp_step", "precision", "temperature_unit", "optimistic",
+        "retain"}},
+      {"sensor", {"state_topic", "value_template", "unit_of_measurement", "device_class", "state_class",
+                  "suggested_display_precision", "force_update", "expire_after"}},
+      {"binary_sensor", {"state_topic", "value_template", "payload_on", "payload_off", "device_class", "force_update",
+                         "expire_after", "off_delay"}},
+  };
+  const auto messages = DiscoveryMessages("office-2.14", HaTopics("plugtherm/office-2.14"), HomeAssistantConfig{}, {20, 27}, "0.1.0");
+  ASSERT_FALSE(messages.empty());
+  for (const MqttMessage& m : messages) {
+    const std::string component = m.topic.substr(14, m.topic.find('/', 14) - 14);
+    ASSERT_TRUE(platform.count(component)) << m.topic;
+    const nlohmann::json payload = nlohmann::json::parse(m.payload);
+    for (const auto& [key, value] : payload.items())
+      EXPECT_TRUE(shared.count(key) || platform.at(component).count(key)) << m.topic << ": " << key;
+  }
 }
 
 }  // namespace
