@@ -285,6 +285,9 @@ void EdgeAgent::DrainModelUpdates() {
   while (models_->Take(u, writer)) {
     // The same answer again, from a trainer that got the request twice: already installed.
     if (u.request_id() == last_answered_.first && u.version() == last_answered_.second) continue;
+    // No newer than the model held (the trainer's latched last answer, met again after a
+    // restart): it could change nothing, so it is not counted as a refusal.
+    if (u.version() <= cycle_->model_version()) continue;
     RefuseModel(u, writer, Status::InvalidArgument(fmt::format("model update version {} (request {}): no request of this agent is open",
                                                               u.version(), u.request_id())));
   }
@@ -430,7 +433,7 @@ void EdgeAgent::HoldForStaleReadings() {
   Log(config_, fmt::format("{}: holding {:.1f} C", hold_reason_, cycle_->setpoint_c()));
   control::Decision hold;
   hold.setpoint_c = cycle_->setpoint_c();
-  hold.hvac_on = true;
+  hold.hvac_on = !(home_ && home_->mode() == HvacMode::kOff);  // switched off in Home Assistant: stays off
   hold.source = control::SetpointSource::kHold;
   hold.epsilon = cycle_->epsilon();
   if (Status s = setpoints_->Write(dds::ToSetpoint(config_.zone_id, last_state_.step(), hold)); !s.ok()) Log(config_, "setpoint not sent: " + s.message());

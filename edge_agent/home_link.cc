@@ -186,7 +186,7 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
   Status refused;
   if (e.topic == topics_.mode_set) {
     auto mode = ParseMode(e.payload);
-    if (mode.ok() && *mode != mode_) SetMode(*mode, local_now);
+    if (mode.ok() && *mode != mode_) SetMode(*mode, local_now, cycle.setpoint_c());
     // The same mode again (Home Assistant's turn-on resends "auto") changes nothing: a manual
     // target set a minute before stays.
     refused = mode.status();
@@ -233,7 +233,7 @@ bool HomeLink::StepDue(int64_t wall_s) {
   return true;
 }
 
-void HomeLink::SetMode(HvacMode mode, LocalSeconds local_now) {
+void HomeLink::SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c) {
   mode_ = mode;
   // Off hands the zone to the person: a target set before it is dropped; one set while off
   // is kept for when it is turned on.
@@ -242,7 +242,7 @@ void HomeLink::SetMode(HvacMode mode, LocalSeconds local_now) {
   PublishRetained(topics_.mode, ToString(mode_));
   if (mode_ != HvacMode::kOff) return;
   // Home Assistant's Off means the device is off, now: not at the next decision.
-  const SetpointCommand off = Command(last_setpoint_c_, false, last_step_, control::SetpointSource::kManual, local_now);
+  const SetpointCommand off = Command(setpoint_c, false, last_step_, control::SetpointSource::kManual, local_now);
   SendSetpoint(off);
   PublishRetained(topics_.action, HvacAction(off, last_indoor_c_));
 }
@@ -299,7 +299,6 @@ std::string HomeLink::PresetName(double tradeoff) const {
 void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
   // Every step, a hold too (the set-point kept): a house in lockstep waits for each answer.
   last_step_ = s.step();
-  last_setpoint_c_ = d.setpoint_c;
   last_indoor_c_ = s.indoor_c();
   // Off is sent every step too (d.hvac_on is false then): a device that missed it, or a hook
   // restarted with the agent, is switched off all the same.

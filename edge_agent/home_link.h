@@ -64,7 +64,8 @@ class HomeLink {
   void OnConnected();
   void OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds local_now, control::DecisionCycle& cycle);
   void Refuse(const std::string& topic, const Status& why);
-  void SetMode(HvacMode mode, LocalSeconds local_now);
+  // `setpoint_c`: the cycle's, what an Off command carries (a valve wants a number with "off").
+  void SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c);
   SetpointCommand Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,
                           LocalSeconds local_now) const;
   void SendSetpoint(const SetpointCommand& c);
@@ -97,7 +98,6 @@ class HomeLink {
   // Of the last decision: what an immediate manual set-point or Off answers and shows.
   int64_t last_step_ = 0;
   LocalSeconds last_local_ = 0;
-  double last_setpoint_c_ = 0;
   double last_indoor_c_ = std::numeric_limits<double>::quiet_NaN();
   bool publish_failed_ = false;  // logged once per outage
   std::string last_mqtt_error_;  // logged once until it changes or the client connects

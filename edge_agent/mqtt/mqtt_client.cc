@@ -49,6 +49,9 @@ class MosquittoClient final : public Client {
   ~MosquittoClient() override {
     if (mosq_ == nullptr) return;
     mosquitto_disconnect(mosq_);
+    // The queued publishes (a clean "offline") and the DISCONNECT go out on the network thread:
+    // give it until the disconnect is done, or 2 s.
+    for (int i = 0; i < 200 && connected_ && network_.joinable(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (network_.joinable()) {
       {
         std::lock_guard<std::mutex> lock(mu_);
@@ -98,11 +101,14 @@ class MosquittoClient final : public Client {
   }
 
   Status Subscribe(const std::string& topic) override {
+    bool connected = false;
     {
+      // Under the lock OnConnect takes its snapshot in: the topic is in it, or we subscribe here.
       std::lock_guard<std::mutex> lock(mu_);
       topics_.insert(topic);
+      connected = connected_;
     }
-    if (!connected_) return Status::Ok();
+    if (!connected) return Status::Ok();
     const int rc = mosquitto_subscribe(mosq_, nullptr, topic.c_str(), 1);
     return rc == MOSQ_ERR_SUCCESS ? Status::Ok() : Error("subscribe " + topic, rc);
   }
@@ -159,7 +165,8 @@ class MosquittoClient final : public Client {
         if (stopping_) return;
       }
       delay = std::min(delay * 2, std::chrono::seconds(30));
-      if (int r = mosquitto_reconnect(mosq_); r != MOSQ_ERR_SUCCESS && r != MOSQ_ERR_ERRNO) PushError(Error("reconnect", r).message());
+      // Non-blocking: a host that drops SYNs must not hold the thread (and a stopping agent) for minutes.
+      if (int r = mosquitto_reconnect_async(mosq_); r != MOSQ_ERR_SUCCESS && r != MOSQ_ERR_ERRNO) PushError(Error("reconnect", r).message());
     }
   }
 
@@ -188,10 +195,10 @@ class MosquittoClient final : public Client {
       std::set<std::string> topics;
       {
         std::lock_guard<std::mutex> lock(self->mu_);
+        self->connected_ = true;
         topics = self->topics_;
       }
       for (const std::string& t : topics) mosquitto_subscribe(m, nullptr, t.c_str(), 1);
-      self->connected_ = true;
     }
     Event e;
     e.kind = Event::Kind::kConnected;

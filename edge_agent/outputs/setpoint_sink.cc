@@ -36,14 +36,15 @@ class ExecSink final : public SetpointSink {
   ExecSink(std::vector<std::string> argv, double timeout_s) : argv_(std::move(argv)), timeout_s_(timeout_s) {}
   // A hook still running when the agent stops is stopped too, not waited for forever.
   ~ExecSink() override {
-    if (child_ <= 0 || waitpid(child_, nullptr, WNOHANG) == child_) return;
+    if (child_ <= 0 || finished_ || waitpid(child_, nullptr, WNOHANG) == child_) return;
     kill(-child_, SIGKILL);
     waitpid(child_, nullptr, 0);
   }
 
   Status Send(const SetpointCommand& c) override {
     Poll();
-    if (Status s = Reap(); !s.ok()) return s;
+    // A failed last run is reported, and this set-point still goes out: an Off must not wait.
+    const Status last = Reap();
     if (child_ > 0) return Status::Internal(fmt::format("{}: the last run (pid {}) has not finished", Describe(), child_));
     std::vector<std::string> args;
     for (const std::string& a : argv_) args.push_back(ExpandTemplate(a, c));
@@ -57,13 +58,13 @@ class ExecSink final : public SetpointSink {
     child_ = pid;
     deadline_ = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                         std::chrono::duration<double>(timeout_s_));
-    return Status::Ok();
+    return last.ok() ? Status::Ok() : Status::Internal(last.message() + "; this set-point went out");
   }
 
   // A hung relay script would hold back every later set-point: past its timeout it is killed,
   // with whatever it started (its own process group), and the next Send reports it.
   void Poll() override {
-    if (child_ <= 0 || killed_ || std::chrono::steady_clock::now() < deadline_) return;
+    if (child_ <= 0 || killed_ || finished_ || std::chrono::steady_clock::now() < deadline_) return;
     if (waitpid(child_, &status_, WNOHANG) == child_) {
       finished_ = true;
       return;

@@ -45,6 +45,7 @@ TEST(SetpointSink, AFailedRunIsReportedAtTheNextSend) {
   Status s = sink->Send({21, true});
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("exit 1"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find("this set-point went out"), std::string::npos) << s.message();
 }
 
 // Whether `pid` runs: a zombie (killed, not yet reaped by whoever adopted it) does not.
@@ -82,8 +83,18 @@ TEST(SetpointSink, AHungHookIsKilledAtItsTimeout) {
     if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   EXPECT_TRUE(gone) << "the hook's own child outlived the timeout";
-  EXPECT_TRUE(sink->Send({21, true}).ok());  // the kill was reported once; the hook runs again
+  EXPECT_NE(s.message().find("this set-point went out"), std::string::npos) << "the kill must not cost the next command";
   std::filesystem::remove_all(dir);
+}
+
+// A run that finished before its deadline is not taken for a hung one when the loop polls after
+// the deadline, however often.
+TEST(SetpointSink, AFinishedRunIsNotKilledLater) {
+  auto sink = MakeExecSink({"/bin/true"}, 1);
+  ASSERT_TRUE(sink->Send({21, true}).ok());
+  std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+  for (int i = 0; i < 3; ++i) sink->Poll();
+  EXPECT_TRUE(sink->Send({21, true}).ok());
 }
 
 // The hook sees stdin, stdout and stderr, none of the agent's sockets or files.
