@@ -276,6 +276,12 @@ void EdgeAgent::RefuseModel(const msg::ModelUpdate& u, const std::string& writer
   Log(config_, fmt::format("refused {} (from writer {})", why.message(), writer));
 }
 
+bool EdgeAgent::NoNewerThanHeld(const msg::ModelUpdate& u) const {
+  // An answer installed already (sent twice by a trainer that got the request twice, or met
+  // again latched after a restart) could change nothing: not a refusal worth counting.
+  return u.version() <= cycle_->model_version();
+}
+
 void EdgeAgent::DrainModelUpdates() {
   if (!models_) return;
   msg::ModelUpdate u;
@@ -283,11 +289,7 @@ void EdgeAgent::DrainModelUpdates() {
   // No request is open between steps: whatever comes is unasked, or the late answer to a
   // request already trained locally.
   while (models_->Take(u, writer)) {
-    // The same answer again, from a trainer that got the request twice: already installed.
-    if (u.request_id() == last_answered_.first && u.version() == last_answered_.second) continue;
-    // No newer than the model held (the trainer's latched last answer, met again after a
-    // restart): it could change nothing, so it is not counted as a refusal.
-    if (u.version() <= cycle_->model_version()) continue;
+    if (NoNewerThanHeld(u)) continue;
     RefuseModel(u, writer, Status::InvalidArgument(fmt::format("model update version {} (request {}): no request of this agent is open",
                                                               u.version(), u.request_id())));
   }
@@ -297,7 +299,7 @@ std::optional<learning::QModel> EdgeAgent::TakeAnswer(const control::RetrainRequ
   msg::ModelUpdate u;
   std::string writer;
   while (models_->Take(u, writer)) {
-    if (u.request_id() == last_answered_.first && u.version() == last_answered_.second) continue;  // a duplicate, installed
+    if (NoNewerThanHeld(u)) continue;
     auto model = AcceptModelUpdate(u, request, config_.controller.network);
     if (model.ok()) return std::move(model).value();  // the cycle installs it as the retrain's result
     RefuseModel(u, writer, model.status());

@@ -84,6 +84,7 @@ class EdgeAgent {
   std::optional<learning::QModel> TakeAnswer(const control::RetrainRequest& request);
   bool TakeRefusal(uint64_t request_id);
   void RefuseModel(const msg::ModelUpdate& update, const std::string& writer, const Status& why);
+  bool NoNewerThanHeld(const msg::ModelUpdate& update) const;
   // The one way a model becomes the agent's: set on the cycle and saved in the registry, so a
   // restart resumes the newest model whoever trained it.
   void InstallModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq);
@@ -111,7 +112,6 @@ class EdgeAgent {
   std::unique_ptr<control::DecisionCycle> cycle_;
   uint64_t digest_ = 0;                           // LearningConfigDigest of config_.controller
   uint64_t rejected_models_ = 0;
-  std::pair<uint64_t, uint64_t> last_answered_{0, 0};  // request id and version of the last answer taken
   // Zone states and watermarks refused as received (dds::CheckReceived); AgentStatus reports
   // them with the readings the cycle rejected.
   uint64_t refused_samples_ = 0;

@@ -331,12 +331,7 @@ void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
   PublishRetained(topics_.state, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   if (!config_.home.home_assistant) return;
   PublishRetained(topics_.target, fmt::format("{:.1f}", d.setpoint_c));
-  // What the device says it does, when it says; else what the agent's command and the room imply.
-  const char* action = !device_.known()    ? HvacAction(command, s.indoor_c())
-                       : device_.running() ? (command.cooling ? "cooling" : "heating")
-                       : command.hvac_on   ? "idle"
-                                           : "off";
-  PublishRetained(topics_.action, action);
+  PublishRetained(topics_.action, HvacAction(command, s.indoor_c(), device_.known() ? std::optional<bool>(device_.running()) : std::nullopt));
   if (std::isfinite(s.indoor_c())) PublishRetained(topics_.current_c, fmt::format("{:.2f}", s.indoor_c()));
   if (std::isfinite(s.indoor_rh_pct())) PublishRetained(topics_.current_rh, fmt::format("{:.1f}", s.indoor_rh_pct()));
 }

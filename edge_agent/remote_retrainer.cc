@@ -11,7 +11,6 @@ EdgeAgent::RemoteRetrainer::RemoteRetrainer(EdgeAgent& agent) : agent_(agent), f
 Result<learning::QModel> EdgeAgent::RemoteRetrainer::Retrain(const control::RetrainRequest& r,
                                                            const std::vector<control::Transition>& ts) {
   if (auto answer = Ask(r)) {
-    agent_.last_answered_ = {r.request_id, r.base_version + 1};
     ++agent_.remote_answered_;
     agent_.trainer_reachable_ = true;
     return std::move(*answer);

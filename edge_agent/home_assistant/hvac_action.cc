@@ -2,10 +2,11 @@
 
 namespace plugtherm::edge {
 
-const char* HvacAction(const SetpointCommand& c, double indoor_c) {
+const char* HvacAction(const SetpointCommand& c, double indoor_c, std::optional<bool> device_running) {
+  const char* active = c.cooling ? "cooling" : "heating";
+  if (device_running) return *device_running ? active : c.hvac_on ? "idle" : "off";
   if (!c.hvac_on) return "off";
-  if (c.cooling) return indoor_c > c.setpoint_c ? "cooling" : "idle";
-  return indoor_c < c.setpoint_c ? "heating" : "idle";
+  return (c.cooling ? indoor_c > c.setpoint_c : indoor_c < c.setpoint_c) ? active : "idle";
 }
 
 }  // namespace plugtherm::edge

@@ -1,13 +1,18 @@
-// What Home Assistant shows the device doing (its climate entity's hvac_action, on action_topic),
-// from the agent's own command and the room: the agent has no word from the device itself.
+// What Home Assistant shows the device doing (its climate entity's hvac_action, on action_topic):
+// what the device says of itself when it reports a running state, else what the agent's own
+// command and the room imply.
 #pragma once
+
+#include <optional>
 
 #include "edge_agent/outputs/setpoint_sink.h"
 
 namespace plugtherm::edge {
 
-// "off" when the command switches the device off; else "heating" (or "cooling") while the room
-// is on the far side of the set-point, "idle" once it is there. A missing reading (NaN): "idle".
-const char* HvacAction(const SetpointCommand& command, double indoor_c);
+// With the device's word (`device_running`): "heating" (or "cooling") while it runs, else "idle"
+// ("off" when the command switches it off). Without: "off" when the command switches it off,
+// "heating" while the room is on the far side of the set-point, "idle" once it is there (and
+// for a missing reading, NaN).
+const char* HvacAction(const SetpointCommand& command, double indoor_c, std::optional<bool> device_running = std::nullopt);
 
 }  // namespace plugtherm::edge

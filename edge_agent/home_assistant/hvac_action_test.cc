@@ -16,6 +16,11 @@ TEST(HvacAction, FollowsTheCommandAndTheRoom) {
   EXPECT_STREQ(HvacAction(cool, 26), "cooling");
   EXPECT_STREQ(HvacAction(cool, 24), "idle");
   EXPECT_STREQ(HvacAction({21, false}, 15), "off");
+  // The device's own word wins over the room's.
+  EXPECT_STREQ(HvacAction(heat, 22, true), "heating");
+  EXPECT_STREQ(HvacAction(heat, 18, false), "idle");
+  EXPECT_STREQ(HvacAction({21, false}, 15, false), "off");
+  EXPECT_STREQ(HvacAction({21, false}, 15, true), "heating");  // it says it runs: it does
 }
 
 }  // namespace

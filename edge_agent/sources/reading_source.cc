@@ -77,15 +77,24 @@ std::string IioChannelFile(control::Reading reading) {
   return reading == control::Reading::kIndoorRhPct ? "in_humidityrelative_input" : "in_temp_input";
 }
 
-Result<double> NumberAtField(const std::string& payload, const std::string& field) {
+Result<nlohmann::json> ValueAtField(const std::string& payload, const std::string& field) {
   nlohmann::json j = nlohmann::json::parse(payload, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return Status::InvalidArgument("payload is not JSON");
+  if (j.is_discarded()) j = payload;
   std::stringstream path(field);
   std::string key;
   while (!field.empty() && std::getline(path, key, '.')) {
     if (!j.is_object() || !j.contains(key)) return Status::InvalidArgument(fmt::format("payload has no field '{}'", field));
     j = j[key];
   }
+  return j;
+}
+
+Result<double> NumberAtField(const std::string& payload, const std::string& field) {
+  if (nlohmann::json::parse(payload, nullptr, /*allow_exceptions=*/false).is_discarded())
+    return Status::InvalidArgument("payload is not JSON");
+  auto value = ValueAtField(payload, field);
+  if (!value.ok()) return value.status();
+  nlohmann::json j = std::move(value).value();
   // A JSON string holding a number too: Home Assistant states are strings ("21.5").
   if (j.is_string()) {
     const std::string s = j.get<std::string>();

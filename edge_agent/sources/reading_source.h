@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/util/status.h"
@@ -37,8 +38,12 @@ std::unique_ptr<ReadingSource> MakeSource(const ReadingSourceConfig& config);
 // Read afresh at every Latest: the driver measures on each read.
 std::string IioChannelFile(control::Reading reading);
 
-// The number at `field` ("a.b.c") of a JSON payload, or the payload itself when `field` is empty
-// (a bare number, as Home Assistant state topics publish). Errors name what was wrong.
+// The value at `field` ("a.b.c") of a JSON payload, or the whole payload when `field` is empty;
+// a payload that is not JSON is the string it holds ("heat", "ON"). Errors name the field.
+Result<nlohmann::json> ValueAtField(const std::string& payload, const std::string& field);
+
+// The number at `field` (ValueAtField), or the payload itself when `field` is empty (a bare
+// number, as Home Assistant state topics publish). Errors name what was wrong.
 Result<double> NumberAtField(const std::string& payload, const std::string& field);
 
 }  // namespace plugtherm::edge

@@ -1,20 +1,15 @@
 #include "edge_agent/sources/running_state.h"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
-#include <sstream>
+
+#include "edge_agent/sources/reading_source.h"
 
 namespace plugtherm::edge {
 
 Result<bool> ParseRunning(const std::string& payload, const std::string& field) {
-  nlohmann::json j = nlohmann::json::parse(payload, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) j = payload;  // a plain payload: "heat", "idle", "ON"
-  std::stringstream path(field);
-  std::string key;
-  while (!field.empty() && std::getline(path, key, '.')) {
-    if (!j.is_object() || !j.contains(key)) return Status::InvalidArgument(fmt::format("payload has no field '{}'", field));
-    j = j[key];
-  }
+  auto value = ValueAtField(payload, field);  // a plain payload too: "heat", "idle", "ON"
+  if (!value.ok()) return value.status();
+  const nlohmann::json& j = *value;
   if (j.is_boolean()) return j.get<bool>();
   if (j.is_number()) return j.get<double>() > 0;
   if (j.is_string()) {
