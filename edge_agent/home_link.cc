@@ -244,13 +244,19 @@ void HomeLink::SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c)
   // Home Assistant's Off means the device is off, now: not at the next decision.
   const SetpointCommand off = Command(setpoint_c, false, last_step_, control::SetpointSource::kManual, local_now);
   SendSetpoint(off);
-  PublishRetained(topics_.action, HvacAction(off, last_indoor_c_));
+  PublishAction(off, last_indoor_c_);
 }
+
+bool HomeLink::Cooling(LocalSeconds local_now) const { return config_.controller.comfort.IsSummer(ToCivil(local_now).month); }
 
 SetpointCommand HomeLink::Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,
                                   LocalSeconds local_now) const {
-  return {setpoint_c, hvac_on, step, static_cast<uint8_t>(source),
-          config_.controller.comfort.IsSummer(ToCivil(local_now).month)};
+  return {setpoint_c, hvac_on, step, static_cast<uint8_t>(source), Cooling(local_now)};
+}
+
+void HomeLink::PublishAction(const SetpointCommand& command, double indoor_c) {
+  PublishRetained(topics_.action,
+                  HvacAction(command, indoor_c, device_.known() ? std::optional<bool>(device_.running()) : std::nullopt));
 }
 
 control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control::Observation& obs, LocalSeconds local_now) {
@@ -268,8 +274,7 @@ control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control:
     d = manual_c_ ? cycle.StepManual(obs, *manual_c_) : cycle.Step(obs);
   }
   learnt_preference_ = cycle.preference();  // a manual change just closed may have moved it
-  const bool cooling = config_.controller.comfort.IsSummer(ToCivil(local_now).month);
-  d = safety_.Apply(d, obs, local_now, cooling, mode_ == HvacMode::kOff);
+  d = safety_.Apply(d, obs, local_now, Cooling(local_now), mode_ == HvacMode::kOff);
   if (!safety_.reason().empty() && safety_.reason() != last_safety_log_) log_(safety_.reason());
   last_safety_log_ = safety_.reason();
   return d;
@@ -331,7 +336,7 @@ void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
   PublishRetained(topics_.state, j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   if (!config_.home.home_assistant) return;
   PublishRetained(topics_.target, fmt::format("{:.1f}", d.setpoint_c));
-  PublishRetained(topics_.action, HvacAction(command, s.indoor_c(), device_.known() ? std::optional<bool>(device_.running()) : std::nullopt));
+  PublishAction(command, s.indoor_c());
   if (std::isfinite(s.indoor_c())) PublishRetained(topics_.current_c, fmt::format("{:.2f}", s.indoor_c()));
   if (std::isfinite(s.indoor_rh_pct())) PublishRetained(topics_.current_rh, fmt::format("{:.1f}", s.indoor_rh_pct()));
 }

@@ -66,8 +66,12 @@ class HomeLink {
   void Refuse(const std::string& topic, const Status& why);
   // `setpoint_c`: the cycle's, what an Off command carries (a valve wants a number with "off").
   void SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c);
+  // The season's side at `local_now`: the device cools (ComfortAssumptions::IsSummer).
+  bool Cooling(LocalSeconds local_now) const;
   SetpointCommand Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,
                           LocalSeconds local_now) const;
+  // action_topic for `command`: the device's word when it reports one (HvacAction).
+  void PublishAction(const SetpointCommand& command, double indoor_c);
   void SendSetpoint(const SetpointCommand& c);
   void PublishRetained(const std::string& topic, const std::string& payload);
   std::string PresetName(double tradeoff) const;
