@@ -7,6 +7,7 @@ add_library(plugtherm_core STATIC
   util/zone_id.cc
   util/fault_points.cc
   comfort/pmv.cc
+  tariff/tariff.cc
   learning/mlp.cc
   learning/rprop.cc
   learning/running_scaler.cc

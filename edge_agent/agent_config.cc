@@ -246,7 +246,8 @@ Status ReadHomeKeys(const toml::table& top, TomlKeys& k, const std::string& path
     TomlKeys dk(*t, path, "device");
     dk.String("running_topic", h.device.running_topic, true);
     dk.String("running_field", h.device.running_field);
-    dk.Number("rated_power_w", h.device.rated_power_w, 0, 100000);
+    dk.String("time_field", h.device.time_field);
+    dk.Number("rated_power_w", h.device.rated_power_w, 0, kMaxRatedPowerW);
     if (Status s = dk.Finish(); !s.ok()) return s;
   }
   return Status::Ok();

@@ -249,9 +249,11 @@ bool EdgeAgent::RepeatAnswer(int64_t step) {
 
 msg::ZoneState EdgeAgent::WithHomeReadings(msg::ZoneState state) {
   hold_reason_.clear();
-  if (!home_) return state;
+  // A step answered from the book needs no readings; taking them would take the device's running
+  // time from the step that follows.
+  if (!home_ || (config_.lockstep && state.step() <= last_step_)) return state;
   control::Observation o = dds::ToObservation(state);
-  if (Status s = home_->FillReadings(o, env_.wall_clock->UtcSeconds()); !s.ok()) hold_reason_ = s.message();
+  if (Status s = home_->FillReadings(o, env_.wall_clock->UtcSeconds(), state.time_s()); !s.ok()) hold_reason_ = s.message();
   dds::SetReadings(o, state);
   return state;
 }

@@ -40,12 +40,28 @@ TEST(EdgeAgentClock, HoldsWhenTheSensorGoesQuietForStalePeriods) {
   ASSERT_TRUE(agent.ok()) << agent.status().ToString();
   std::atomic<bool> stop{false};
   std::thread run([&] { EXPECT_TRUE((*agent)->Run(stop).ok()); });
+  // A failed ASSERT returns early: the agent still stops and joins, so the failure is reported
+  // rather than ending in std::terminate.
+  struct StopOnExit {
+    std::atomic<bool>& stop;
+    std::thread& run;
+    ~StopOnExit() {
+      stop = true;
+      if (run.joinable()) run.join();
+    }
+  } stop_on_exit{stop, run};
 
   auto node = std::move(dds::Node::Create({kDomain, "sensor", ""})).value();
   auto states = *node->MakeWriter<msg::ZoneState>();
   auto status = *node->MakeReader<msg::AgentStatus>();
   auto setpoints = *node->MakeReader<msg::Setpoint>();
   ASSERT_TRUE(states.WaitForReaders(1, std::chrono::seconds(20)));
+  // The agent's answer is volatile: a reader not yet matched when it goes out never sees it.
+  const auto matched_by = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while ((setpoints.MatchedWriters() < 1 || status.MatchedWriters() < 1) && std::chrono::steady_clock::now() < matched_by)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_GE(setpoints.MatchedWriters(), 1) << "the agent's Setpoint writer never matched";
+  ASSERT_GE(status.MatchedWriters(), 1) << "the agent's AgentStatus writer never matched";
   msg::ZoneState s;
   s.zone_id("quiet");
   s.step(1);

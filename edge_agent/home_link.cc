@@ -41,9 +41,10 @@ HomeLink::HomeLink(const AgentConfig& config, LogFn log)
   for (const ReadingSourceConfig& r : config.home.readings) metered_ |= r.reading == control::Reading::kEnergyKwh;
 }
 
-Status HomeLink::FillReadings(control::Observation& obs, int64_t wall_s) {
+Status HomeLink::FillReadings(control::Observation& obs, int64_t wall_s, int64_t state_time_s) {
   Status s = readings_.Fill(obs, wall_s);
-  const double running_s = device_.TakeRunningSeconds(wall_s);
+  device_now_s_ = static_cast<double>(StatesOverMqtt() ? state_time_s : wall_s);
+  const double running_s = device_.TakeRunningSeconds(device_now_s_);
   if (!metered_ && device_.known() && config_.home.device.rated_power_w > 0)
     obs.energy_kwh = config_.home.device.rated_power_w / 1000.0 * running_s / 3600.0;
   return s;
@@ -172,7 +173,7 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
     return;
   }
   if (e.topic == config_.home.device.running_topic) {
-    if (Status s = device_.Offer(e.payload, config_.home.device.running_field, wall_s); !s.ok()) {
+    if (Status s = OfferDeviceReport(e.payload, wall_s); !s.ok()) {
       ++rejected_payloads_;
       Refuse(e.topic, s);
     }
@@ -217,6 +218,18 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
   } else if (e.topic == topics_.mode_set || e.topic == topics_.target_set || e.topic == topics_.preset_set) {
     SaveSettings();
   }
+}
+
+Status HomeLink::OfferDeviceReport(const std::string& payload, int64_t wall_s) {
+  const DeviceConfig& d = config_.home.device;
+  // Unstamped, a report is as old as its arrival: by the house's clock in a simulated house.
+  double at_s = StatesOverMqtt() ? device_now_s_ : static_cast<double>(wall_s);
+  if (!d.time_field.empty()) {
+    auto stamped = ReportTimeSeconds(payload, d.time_field);
+    if (!stamped.ok()) return stamped.status();
+    at_s = *stamped;
+  }
+  return device_.Offer(payload, d.running_field, at_s);
 }
 
 bool HomeLink::TakeZoneState(msg::ZoneState& state) {

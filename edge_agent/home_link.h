@@ -48,8 +48,9 @@ class HomeLink {
   void WaitForEvent(std::chrono::milliseconds timeout) { client_->Wait(timeout); }
   // Overlays the configured readings; the problems, if any (the fields are then NaN). Without
   // an energy reading, a device that reports its running state and has a rated power gives the
-  // step's energy as time running x rated power.
-  Status FillReadings(control::Observation& obs, int64_t wall_s);
+  // step's energy as time running x rated power, up to `state_time_s` in a simulated house (its
+  // clock is the house's, StatesOverMqtt) and up to `wall_s` in a real one.
+  Status FillReadings(control::Observation& obs, int64_t wall_s, int64_t state_time_s);
   // The step under the current mode and manual target.
   control::Decision Decide(control::DecisionCycle& cycle, const control::Observation& obs, LocalSeconds local_now);
   // Sends the decision to the sinks (unless mode is off) and the agent's state to MQTT.
@@ -64,6 +65,7 @@ class HomeLink {
   void OnConnected();
   void OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds local_now, control::DecisionCycle& cycle);
   void Refuse(const std::string& topic, const Status& why);
+  Status OfferDeviceReport(const std::string& payload, int64_t wall_s);
   // `setpoint_c`: the cycle's, what an Off command carries (a valve wants a number with "off").
   void SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c);
   // The season's side at `local_now`: the device cools (ComfortAssumptions::IsSummer).
@@ -85,6 +87,7 @@ class HomeLink {
   ReadingSet readings_;
   SafetyGuard safety_;
   RunningState device_;
+  double device_now_s_ = 0;  // the clock of a device report that carries no time of its own
   bool metered_ = false;  // an energy reading is configured
   std::unique_ptr<mqtt::Client> client_;
   std::vector<std::unique_ptr<SetpointSink>> sinks_;

@@ -3,6 +3,7 @@ set(PLUGTHERM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the share
 
 add_executable(plugtherm-unit-tests
   ../core/comfort/pmv_test.cc
+  ../core/tariff/tariff_test.cc
   ../core/learning/mlp_test.cc
   ../core/learning/rprop_test.cc
   ../core/learning/running_scaler_test.cc
@@ -30,7 +31,8 @@ add_executable(plugtherm-unit-tests
 )
 target_link_libraries(plugtherm-unit-tests PRIVATE plugtherm_toy GTest::gtest_main)
 target_compile_definitions(plugtherm-unit-tests PRIVATE
-  PLUGTHERM_ISO7730_TABLE="${PROJECT_SOURCE_DIR}/core/comfort/testdata/iso7730_tableD1.json")
+  PLUGTHERM_ISO7730_TABLE="${PROJECT_SOURCE_DIR}/core/comfort/testdata/iso7730_tableD1.json"
+  PLUGTHERM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(plugtherm-unit-tests DISCOVERY_TIMEOUT 60)
 
 add_executable(plugtherm-sim-tests

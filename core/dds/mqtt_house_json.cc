@@ -23,6 +23,12 @@ Result<double> NumberOrNan(const json& j, const char* key) {
 std::string MqttStateTopic(const std::string& zone_id) { return "plugtherm-sim/" + zone_id + "/state"; }
 std::string MqttSetpointTopic(const std::string& zone_id) { return "plugtherm-sim/" + zone_id + "/setpoint"; }
 
+std::string MqttDeviceTopic(const std::string& zone_id) { return "plugtherm-sim/" + zone_id + "/device"; }
+
+std::string DeviceReportToJson(const std::string& running_state, double at_s) {
+  return json{{kMqttDeviceRunningField, running_state}, {kMqttDeviceTimeField, std::llround(at_s * 1000.0)}}.dump();
+}
+
 std::string ZoneStateToJson(const msg::ZoneState& s) {
   return json{{"step", s.step()},
               {"time_s", s.time_s()},

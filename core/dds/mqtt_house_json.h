@@ -19,6 +19,14 @@ std::string MqttSetpointTopic(const std::string& zone_id);
 inline constexpr char kMqttSetpointTemplate[] =
     R"({"step": {step}, "setpoint_c": {setpoint}, "hvac_on": {hvac_on}, "source": {source}})";
 
+// A house without an energy meter (plugtherm-sim run --no-energy-meter) reports its heat pump
+// as a zigbee2mqtt radiator valve does, on plugtherm-sim/<zone>/device: {"running_state": "heat"
+// | "cool" | "idle", "last_seen": epoch milliseconds}, the agent's [device] fields.
+std::string MqttDeviceTopic(const std::string& zone_id);
+inline constexpr char kMqttDeviceRunningField[] = "running_state";
+inline constexpr char kMqttDeviceTimeField[] = "last_seen";
+std::string DeviceReportToJson(const std::string& running_state, double at_s);
+
 std::string ZoneStateToJson(const msg::ZoneState& s);
 // Refuses a payload that is not such an object; the readings are checked later, by the cycle.
 Result<msg::ZoneState> ZoneStateFromJson(const std::string& payload, const std::string& zone_id);

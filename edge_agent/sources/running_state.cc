@@ -1,5 +1,6 @@
 #include "edge_agent/sources/running_state.h"
 
+#include <cmath>
 #include <fmt/format.h>
 
 #include "edge_agent/sources/reading_source.h"
@@ -24,18 +25,30 @@ Result<bool> ParseRunning(const std::string& payload, const std::string& field) 
   return Status::InvalidArgument("running state is not a string, boolean or number");
 }
 
-Status RunningState::Offer(const std::string& payload, const std::string& field, int64_t now_s) {
+Result<double> ReportTimeSeconds(const std::string& payload, const std::string& time_field) {
+  auto value = ValueAtField(payload, time_field);
+  if (!value.ok()) return value.status();
+  if (!value->is_number() || !std::isfinite(value->get<double>()) || value->get<double>() < 0)
+    return Status::InvalidArgument(fmt::format("device report time '{}' is not epoch milliseconds", time_field));
+  return value->get<double>() / 1000.0;
+}
+
+void RunningState::RunUntil(double t_s) {
+  if (t_s <= since_s_) return;
+  if (running_.value_or(false)) accumulated_s_ += t_s - since_s_;
+  since_s_ = t_s;
+}
+
+Status RunningState::Offer(const std::string& payload, const std::string& field, double at_s) {
   auto running = ParseRunning(payload, field);
   if (!running.ok()) return running.status();
-  if (running_.value_or(false)) accumulated_s_ += static_cast<double>(now_s - since_s_);
+  RunUntil(at_s);
   running_ = *running;
-  since_s_ = now_s;
   return Status::Ok();
 }
 
-double RunningState::TakeRunningSeconds(int64_t now_s) {
-  if (running_.value_or(false)) accumulated_s_ += static_cast<double>(now_s - since_s_);
-  since_s_ = now_s;
+double RunningState::TakeRunningSeconds(double now_s) {
+  RunUntil(now_s);
   const double seconds = accumulated_s_;
   accumulated_s_ = 0;
   return seconds;

@@ -4,7 +4,6 @@
 // meter (time running x rated power).
 #pragma once
 
-#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -12,28 +11,41 @@
 
 namespace plugtherm::edge {
 
+// The largest rated power a home's device may declare ([device] rated_power_w).
+inline constexpr double kMaxRatedPowerW = 100000;
+
 struct DeviceConfig {
   std::string running_topic;  // [device] running_topic; empty: the device reports nothing
   std::string running_field;  // its JSON field (a.b for nested); empty: the payload itself
+  // [device] time_field: the report's own time, epoch milliseconds (zigbee2mqtt's last_seen with
+  // last_seen: epoch). Empty: a report counts from when it arrives. A device that stamps its
+  // reports is timed by its own clock, whatever the broker's delays.
+  std::string time_field;
   double rated_power_w = 0;   // [device] rated_power_w; 0: unknown, no energy estimate
 };
 
 // Running: "heat", "heating", "cool", "cooling", "on", "true", true or a number above 0.
 // Idle: "idle", "off", "false", false or 0. Anything else is refused, naming the value.
 Result<bool> ParseRunning(const std::string& payload, const std::string& field);
+// The report's time in seconds from its epoch-milliseconds `time_field`; refused unless a finite
+// number >= 0.
+Result<double> ReportTimeSeconds(const std::string& payload, const std::string& time_field);
 
 class RunningState {
  public:
-  // A report at `now_s` (wall seconds).
-  Status Offer(const std::string& payload, const std::string& field, int64_t now_s);
+  // A report made at `at_s`. One older than the last report or Take counts from then: time
+  // never runs backwards, so a late report cannot make the device run for negative seconds.
+  Status Offer(const std::string& payload, const std::string& field, double at_s);
   bool known() const { return running_.has_value(); }
   bool running() const { return running_.value_or(false); }
   // Seconds it ran since the last call (time-weighted between reports), then starts again.
-  double TakeRunningSeconds(int64_t now_s);
+  double TakeRunningSeconds(double now_s);
 
  private:
+  void RunUntil(double t_s);
+
   std::optional<bool> running_;
-  int64_t since_s_ = 0;    // of the current state, or of the last Take
+  double since_s_ = 0;     // of the current state, or of the last Take
   double accumulated_s_ = 0;
 };
 

@@ -33,5 +33,27 @@ TEST(RunningState, CountsTheTimeItRan) {
   EXPECT_FALSE(r.running());
 }
 
+// A report older than what was already counted (late through the broker) counts from then, so
+// time running never goes negative and is never counted twice.
+TEST(RunningState, ALateReportDoesNotRunTimeBackwards) {
+  RunningState r;
+  ASSERT_TRUE(r.Offer("heat", "", 100).ok());
+  EXPECT_DOUBLE_EQ(r.TakeRunningSeconds(700), 600);
+  ASSERT_TRUE(r.Offer("idle", "", 400).ok());  // made before the Take at 700, arrived after it
+  EXPECT_DOUBLE_EQ(r.TakeRunningSeconds(1300), 0);
+  ASSERT_TRUE(r.Offer("heat", "", 1300.25).ok());
+  ASSERT_TRUE(r.Offer("idle", "", 1312.75).ok());
+  EXPECT_DOUBLE_EQ(r.TakeRunningSeconds(1900), 12.5);  // stamped reports keep their fractions
+}
+
+TEST(RunningState, AReportsOwnTimeIsEpochMilliseconds) {
+  EXPECT_DOUBLE_EQ(*ReportTimeSeconds(R"({"running_state": "heat", "last_seen": 1766361600250})", "last_seen"), 1766361600.25);
+  for (const char* bad : {R"({"last_seen": "2026-12-22T01:00:00Z"})", R"({"last_seen": -1})", R"({"running_state": "heat"})"}) {
+    Status s = ReportTimeSeconds(bad, "last_seen").status();
+    EXPECT_FALSE(s.ok()) << bad;
+    EXPECT_NE(s.message().find("last_seen"), std::string::npos) << s.message();
+  }
+}
+
 }  // namespace
 }  // namespace plugtherm::edge

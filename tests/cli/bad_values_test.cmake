@@ -108,6 +108,15 @@ expect_refused(run.threads_zero "run: threads = 0 outside 1..256" ${SIM} run --b
                --days 1 --threads 0 --json ${OUT}/th.json)
 expect_refused(run.threads_word "threads: 'two' is not a whole number" ${SIM} run --building ${B} --weather ${W}
                --controller rbc:21 --days 1 --threads two --json ${OUT}/th.json)
+file(WRITE ${OUT}/mwh.csv "time,price\n0,0.25\n900,120.5\n")  # EUR/MWh where EUR/kWh belongs
+expect_refused(run.tariff_mwh "tariff .*mwh.csv line 3 column price" ${SIM} run --building ${B} --weather ${W}
+               --controller rbc:21 --days 1 --tariff ${OUT}/mwh.csv --json ${OUT}/t.json)
+expect_refused(compare.tariff_column "no column 'Peak'" ${SIM} compare --building ${B} --weather ${W} --days 1
+               --tariff ${DATA}/prices/boptest_belgium.csv:Peak --json ${OUT}/t.json)
+expect_refused(run.no_meter_without_mqtt "no-energy-meter is the house over --mqtt" ${SIM} run --building ${B} --weather ${W}
+               --controller nfq --days 1 --no-energy-meter --json ${OUT}/t.json)
+expect_refused(run.no_meter_ideal_system "at most 100000 W rated power" ${SIM} run --building ${DATA}/buildings/bestest900.toml
+               --weather ${W} --controller nfq --days 1 --no-energy-meter --mqtt mqtt://127.0.0.1:1 --json ${OUT}/t.json)
 file(STRINGS ${W} epw_lines)
 list(GET epw_lines 20 row)
 string(REPLACE "," ";" fields "${row}")

@@ -52,5 +52,54 @@ TEST(MqttHouse, KpisEqualTheInProcessRun) {
   std::filesystem::remove_all(dir);
 }
 
+// --no-energy-meter: the house sends its heat pump's running state (stamped, as zigbee2mqtt's
+// radiator valves do) and no energy. The agent's energy, time running x the plate's rated power,
+// runs whenever and only when the metered run's does, and differs from it only by the heat pump's
+// COP against its rating point (a factor within 0.6-1.6 in Athens' winter). The rule ignores the
+// energy, so the house lives the same three days either way.
+TEST(MqttHouse, WithoutAMeterTheAgentTimesItsHeatPump) {
+  const auto dir = std::filesystem::temp_directory_path() / ("plugtherm_mqtt_nometer_" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  testing::MosquittoBroker broker(dir / "broker");
+  ASSERT_TRUE(broker.Start());
+  const std::string data = PLUGTHERM_SIM_DATA;
+  const std::string args = std::string(PLUGTHERM_SIM_BIN) + " run --building " + data + "/buildings/athens_office.toml --weather " +
+                           data + "/weather/GRC_Athens.167160_IWEC.epw --season winter --controller pmv-rule --tradeoff 0.5" +
+                           " --seed 2 --days 3 --mqtt " + broker.url() + " --domain 185";
+  for (const char* run : {"metered", "unmetered"}) {
+    const std::string flags = std::string(run) == "unmetered" ? " --no-energy-meter" : "";
+    ASSERT_EQ(std::system((args + flags + " --json " + (dir / run).string() + ".json --state-dir " + (dir / run).string()).c_str()), 0) << run;
+  }
+  const nlohmann::json a = ReadJson(dir / "metered.json"), b = ReadJson(dir / "unmetered.json");
+  for (const char* key : {"energy_kwh", "mean_abs_pmv"}) EXPECT_EQ(a[key], b[key]) << key;
+  std::ifstream cfg(dir / "unmetered" / "zone0.toml");
+  const std::string text{std::istreambuf_iterator<char>(cfg), std::istreambuf_iterator<char>()};
+  EXPECT_NE(text.find("running_topic = \"plugtherm-sim/zone0/device\""), std::string::npos) << text;
+  std::vector<control::Transition> books[2];
+  for (int i = 0; i < 2; ++i) {
+    auto book = storage::TransitionsBook::Open((dir / (i == 0 ? "metered" : "unmetered") / "zone0" / "book.sqlite").string());
+    ASSERT_TRUE(book.ok()) << book.status().ToString();
+    auto loaded = (*book)->Load("zone0");
+    ASSERT_TRUE(loaded.ok()) << loaded.status().ToString();
+    books[i] = *loaded;
+  }
+  ASSERT_EQ(books[0].size(), books[1].size());
+  ASSERT_GT(books[0].size(), 100u);
+  int running = 0;
+  for (size_t k = 0; k < books[0].size(); ++k) {
+    const double metered = books[0][k].energy_kwh, estimated = books[1][k].energy_kwh;
+    if (metered < 1e-6) {
+      EXPECT_LT(estimated, 1e-5) << "step " << k << ": the estimate ran while the heat pump did not";
+      continue;
+    }
+    ++running;
+    EXPECT_GT(estimated, 0.6 * metered) << "step " << k;
+    EXPECT_LT(estimated, 1.6 * metered) << "step " << k;
+  }
+  EXPECT_GT(running, 20) << "the heat pump hardly ran: the comparison says nothing";
+  broker.Stop();
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace plugtherm

@@ -67,6 +67,7 @@ int RunCompareCommand(const CompareArgs& a) {
   experiment::CompareOptions o;
   o.building = &inputs->building;
   o.weather = &inputs->weather;
+  o.tariff = inputs->Tariff();
   if (a.season != "both") o.seasons = {*experiment::ParseSeason(a.season)};
   o.seeds = *seeds;
   o.learning = a.learning;

@@ -15,6 +15,7 @@
 #include "zone_sim/distributed/distributed_run.h"
 #include "zone_sim/experiment/report.h"
 #include "core/util/console.h"
+#include "edge_agent/sources/running_state.h"
 
 namespace plugtherm::sim::cli {
 namespace {
@@ -32,6 +33,7 @@ struct RunArgs {
   std::string csv;
   bool distributed = false;
   std::string mqtt;
+  bool no_energy_meter = false;
   std::string state_dir;
   int domain = -1;
   bool resume = false;
@@ -44,9 +46,21 @@ struct RunArgs {
 std::string RunManifest(const RunArgs& a) {
   auto absolute = [](const std::string& p) { return p.empty() ? p : std::filesystem::absolute(p).string(); };
   return fmt::format("building {}\nweather {}\ncontroller-config {}\nseason {}\ncontroller {}\ntradeoff {}\nseed {}\n"
-                     "zones {}\ndays {}\n",
+                     "zones {}\ndays {}\nno-energy-meter {}\ntariff {}\n",
                      absolute(a.scenario.building), absolute(a.scenario.weather), absolute(a.scenario.controller_config),
-                     a.season, a.controller, a.tradeoff, a.seed, a.zones, a.days);
+                     a.season, a.controller, a.tradeoff, a.seed, a.zones, a.days, a.no_energy_meter, a.scenario.tariff);
+}
+
+// What the heat pump's plate says, as a user puts it in [device] rated_power_w: its electric
+// power at the EN 14511 rating point of the season's side (A7/W35 heating, A35/W7 cooling).
+Result<double> DeviceRatedPowerW(const building::HeatPump& hvac, experiment::Season season) {
+  const double w = season == experiment::Season::kSummer ? hvac.cooling_capacity_w / hvac.CoolingCop(35)
+                                                         : hvac.heating_capacity_w / hvac.HeatingCop(7);
+  if (!(w > 0 && w <= edge::kMaxRatedPowerW))
+    return Status::InvalidArgument(fmt::format("run: --no-energy-meter needs a heat pump of at most {:.0f} W rated power; "
+                                               "this building's is {:.0f} W (an ideal system has no plate)",
+                                               edge::kMaxRatedPowerW, w));
+  return w;
 }
 
 int RunRunCommand(const RunArgs& a) {
@@ -60,6 +74,7 @@ int RunRunCommand(const RunArgs& a) {
   experiment::RunOptions o;
   o.building = &inputs->building;
   o.weather = &inputs->weather;
+  o.tariff = inputs->Tariff();
   o.season = *season;
   o.days = a.days;
   o.zones = a.zones;
@@ -80,6 +95,13 @@ int RunRunCommand(const RunArgs& a) {
     return Fail(Status::InvalidArgument("run: --occupant-preference runs in-process (the occupant turns the simulator's own thermostat)"));
   distributed::CosimOptions cosim;
   cosim.mqtt_url = a.mqtt;
+  if (a.no_energy_meter) {
+    auto rated = DeviceRatedPowerW(inputs->building.hvac, *season);
+    if (!rated.ok()) return Fail(rated.status());
+    if (a.mqtt.empty()) return Fail(Status::InvalidArgument("run: --no-energy-meter is the house over --mqtt without a meter"));
+    cosim.no_energy_meter = true;
+    cosim.device_rated_power_w = *rated;
+  }
   cosim.state_dir = a.state_dir;
   cosim.domain_id = a.domain;
   cosim.bin_dir = ExecutableDir();
@@ -134,6 +156,9 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--mqtt", args->mqtt,
                   "distributed, the simulator acting as the house over this MQTT broker (mqtt://HOST:PORT): "
                   "readings and set-points on MQTT, the trainer on DDS");
+  cmd->add_flag("--no-energy-meter", args->no_energy_meter,
+                "with --mqtt: the house sends no energy reading, only its heat pump's running state, as a radiator "
+                "valve does; each agent estimates the energy from it and the heat pump's rated power");
   cmd->add_option("--state-dir", args->state_dir, "distributed: books, models and logs of the processes");
   cmd->add_option("--domain", args->domain, "distributed: DDS domain id (default: 1..99 from the process id; tests use 100..232)")
       ->check(dds::kDomainIdFlag);

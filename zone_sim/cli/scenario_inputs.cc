@@ -10,6 +10,9 @@ void AddScenarioOptions(CLI::App& cmd, ScenarioArgs& args) {
   cmd.add_option("--weather", args.weather, "EPW weather file (zone_sim/data/weather/)")->required();
   cmd.add_option("--controller-config", args.controller_config,
                  "TOML of controller keys (as in deploy/config/edge.example.toml); --tradeoff and --seed win");
+  cmd.add_option("--tariff", args.tariff,
+                 "electricity prices, CSV FILE[:COLUMN] (time in s from 1 Jan, prices in EUR/kWh; "
+                 "zone_sim/data/prices/): J's energy term becomes the cost");
 }
 
 Result<ScenarioInputs> LoadScenario(const ScenarioArgs& args) {
@@ -17,7 +20,12 @@ Result<ScenarioInputs> LoadScenario(const ScenarioArgs& args) {
   if (!spec.ok()) return spec.status();
   auto epw = weather::ReadEpw(args.weather);
   if (!epw.ok()) return epw.status();
-  ScenarioInputs inputs{std::move(spec).value(), weather::WeatherSeries(std::move(epw).value()), args.controller_config};
+  ScenarioInputs inputs{std::move(spec).value(), weather::WeatherSeries(std::move(epw).value()), args.controller_config, {}};
+  if (!args.tariff.empty()) {
+    auto t = tariff::Tariff::Load(args.tariff);
+    if (!t.ok()) return t.status();
+    inputs.tariff = std::move(t).value();
+  }
   if (auto c = inputs.Controller(control::ControllerVariant::kNfq); !c.ok()) {
     if (auto paper = inputs.Controller(control::ControllerVariant::kNfqPaper); !paper.ok()) return c.status();
   }

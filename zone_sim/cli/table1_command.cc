@@ -39,6 +39,7 @@ Result<experiment::Table1Options> MakeOptions(const Table1Args& a, const Scenari
   experiment::Table1Options o;
   o.building = &inputs.building;
   o.weather = &inputs.weather;
+  o.tariff = inputs.Tariff();
   o.seed = a.seed;
   auto paper = inputs.Controller(control::ControllerVariant::kNfqPaper);
   if (!paper.ok()) return paper.status();

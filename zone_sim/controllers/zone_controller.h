@@ -25,6 +25,9 @@ struct StepContext {
   // A person holds this set-point by hand (sim::occupants): controllers with a manual path obey
   // it as they obey a Home Assistant target.
   std::optional<double> manual_setpoint_c;
+  // Seconds the heat pump ran during the step before (zone::ZoneStepResult::running_s): what a
+  // house without an energy meter tells its thermostat instead (run --no-energy-meter).
+  double device_running_s = 0;
 };
 
 struct ControllerCommand {

@@ -3,6 +3,7 @@
 #include "core/util/console.h"
 
 #include <cerrno>
+#include <cmath>
 #include <chrono>
 #include <cstring>
 #include <fcntl.h>
@@ -197,6 +198,10 @@ Result<std::string> CosimLink::AgentConfigFile(const std::string& zone_id) const
     if (!in) return Status::IoError(fmt::format("co-simulation: cannot read {}", options_.controller_config_file));
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  if (options_.no_energy_meter)
+    text += fmt::format("\n[device]\nrunning_topic = \"{}\"\nrunning_field = \"{}\"\ntime_field = \"{}\"\nrated_power_w = {}\n",
+                        dds::MqttDeviceTopic(zone_id), dds::kMqttDeviceRunningField, dds::kMqttDeviceTimeField,
+                        options_.device_rated_power_w);
   text += fmt::format("\n[mqtt]\nurl = \"{}\"\nclient_id = \"plugtherm-edge-{}-{}\"\n[readings]\nzone_state_topic = \"{}\"\n"
                       "[setpoint.mqtt]\ntopic = \"{}\"\npayload = '{}'\n",
                       options_.mqtt_url, zone_id, getpid(), dds::MqttStateTopic(zone_id), dds::MqttSetpointTopic(zone_id),
@@ -217,10 +222,24 @@ void CosimLink::SendState(const msg::ZoneState& state) {
     (void)states_->Write(state);
 }
 
-Status CosimLink::PublishState(const msg::ZoneState& state) {
-  last_state_[state.zone_id()] = state;
-  SendState(state);
+Status CosimLink::PublishState(const msg::ZoneState& state, double device_running_s, bool cooling) {
+  msg::ZoneState sent = state;
+  if (options_.no_energy_meter) {
+    auto before = last_state_.find(state.zone_id());
+    const double from_s = static_cast<double>(before == last_state_.end() ? state.time_s() : before->second.time_s());
+    SendDeviceRun(state.zone_id(), from_s, device_running_s, cooling);
+    sent.energy_kwh(std::nan(""));
+  }
+  last_state_[state.zone_id()] = sent;
+  SendState(sent);
   return Status::Ok();
+}
+
+void CosimLink::SendDeviceRun(const std::string& zone_id, double from_s, double running_s, bool cooling) {
+  // Before the state they precede, on the same connection: the agent has them when it steps.
+  const std::string topic = dds::MqttDeviceTopic(zone_id);
+  if (running_s > 0) (void)mqtt_->Publish(topic, dds::DeviceReportToJson(cooling ? "cool" : "heat", from_s), false);
+  (void)mqtt_->Publish(topic, dds::DeviceReportToJson("idle", from_s + running_s), false);
 }
 
 void CosimLink::WaitForSetpoints() {

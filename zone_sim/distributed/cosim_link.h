@@ -37,6 +37,10 @@ struct CosimOptions {
   // valve would be (core/dds/mqtt_house_json.h); each agent reads and writes MQTT only, but for
   // the trainer and its AgentStatus on DDS. Empty: everything over DDS.
   std::string mqtt_url;
+  // With mqtt_url: the house sends no energy reading, only its heat pump's running state
+  // (dds::MqttDeviceTopic), and each agent estimates the energy from it and this rated power.
+  bool no_energy_meter = false;
+  double device_rated_power_w = 0;
   // Words put before each child's command line, split at spaces (no quoting), with {child}
   // replaced by "trainer" or the zone id: e.g. "ip netns exec lan-{child}" runs every process in
   // its own network namespace. ip netns exec and env exec, so the supervised pid stays the child's.
@@ -56,7 +60,9 @@ class CosimLink {
   static Result<std::unique_ptr<CosimLink>> Start(const CosimOptions& options, const std::vector<AgentLaunch>& agents);
   ~CosimLink();
 
-  Status PublishState(const msg::ZoneState& state);
+  // `device_running_s`: how long the heat pump ran since the zone's previous state, which a house
+  // without a meter reports instead of its energy (`cooling`: as cooling).
+  Status PublishState(const msg::ZoneState& state, double device_running_s, bool cooling);
   // The agent's answer to `step`, or nothing after the timeout (a miss).
   std::optional<msg::Setpoint> AwaitSetpoint(const std::string& zone_id, int64_t step);
   // The agent's latest status, once it reports at least `step`.
@@ -84,6 +90,7 @@ class CosimLink {
   void DrainSetpoints();
   void DrainStatus();
   void SendState(const msg::ZoneState& state);
+  void SendDeviceRun(const std::string& zone_id, double from_s, double running_s, bool cooling);
   void WaitForSetpoints();
   // The agent's --config: the controller keys, and the MQTT house's tables when there is one.
   Result<std::string> AgentConfigFile(const std::string& zone_id) const;

@@ -19,7 +19,8 @@ void RemoteZoneController::Submit(const controllers::StepContext& ctx) {
   dds::SetReadings(ctx.observation, s);
   step_ = ctx.step;
   // A state that does not go out gets no answer: Collect counts it as a miss.
-  (void)link_.PublishState(s);
+  const bool cooling = ctx.zone != nullptr && ctx.zone->mode() == zone::HvacMode::kCoolingOnly;
+  (void)link_.PublishState(s, ctx.device_running_s, cooling);
 }
 
 controllers::ControllerCommand RemoteZoneController::Collect() {

@@ -46,6 +46,7 @@ Status RunJob(const CompareOptions& o, Job& j) {
   RunOptions r;
   r.building = o.building;
   r.weather = o.weather;
+  r.tariff = o.tariff;
   r.season = j.season;
   r.days = o.days;
   r.seed = o.seeds[j.seed_index];
@@ -95,15 +96,15 @@ struct SeedNorms {
   Normaliser season, first_days;
 };
 
-SeedNorms NormsOf(const SeasonRuns& runs, size_t seed, int first_days) {
+SeedNorms NormsOf(const SeasonRuns& runs, size_t seed, int first_days, bool billed) {
   SeedNorms n{{0, 0}, {0, 0}};
   int count = 0;
   for (double c = kFixedFrom; c <= kFixedTo; c += 1, ++count) {
     const RunResult& r = runs.Get(fmt::format("rbc:{:g}", c), seed, -1);
-    n.season.energy_kwh += r.total.energy_kwh;
+    n.season.energy_kwh += EnergyTerm(r.total.energy_kwh, r.total.cost_eur, billed);
     n.season.abs_pmv += r.total.mean_abs_pmv;
     const Window w = FirstDays(r, first_days);
-    n.first_days.energy_kwh += w.energy_kwh;
+    n.first_days.energy_kwh += EnergyTerm(w.energy_kwh, w.cost_eur, billed);
     n.first_days.abs_pmv += w.mean_abs_pmv;
   }
   for (Normaliser* x : {&n.season, &n.first_days}) {
@@ -116,13 +117,15 @@ SeedNorms NormsOf(const SeasonRuns& runs, size_t seed, int first_days) {
 ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std::vector<SeedNorms>& norms,
                       const std::string& controller, int t) {
   const double tr = o.tradeoffs[static_cast<size_t>(t)];
-  std::vector<double> j, fj, e, p, over, changes, reversals, retrains, learnt, network;
+  const bool billed = o.tariff != nullptr;
+  std::vector<double> j, fj, e, cost, p, over, changes, reversals, retrains, learnt, network;
   for (size_t k = 0; k < o.seeds.size(); ++k) {
     const RunResult& r = runs.Get(controller, k, t);
-    j.push_back(Objective(tr, r.total.energy_kwh, r.total.mean_abs_pmv, norms[k].season));
+    j.push_back(Objective(tr, EnergyTerm(r.total.energy_kwh, r.total.cost_eur, billed), r.total.mean_abs_pmv, norms[k].season));
     const Window w = FirstDays(r, o.first_days);
-    fj.push_back(Objective(tr, w.energy_kwh, w.mean_abs_pmv, norms[k].first_days));
+    fj.push_back(Objective(tr, EnergyTerm(w.energy_kwh, w.cost_eur, billed), w.mean_abs_pmv, norms[k].first_days));
     e.push_back(r.total.energy_kwh);
+    cost.push_back(r.total.cost_eur);
     p.push_back(r.total.mean_abs_pmv);
     over.push_back(r.total.frac_abs_pmv_gt_0_75);
     const SetpointMoves m = CountMoves(r);
@@ -138,6 +141,7 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
   row.j = MakeSpread(j);
   row.first_days_j = MakeSpread(fj);
   row.energy_kwh = MakeSpread(e);
+  row.cost_eur = MakeSpread(cost);
   row.mean_abs_pmv = MakeSpread(p);
   row.share_over_075 = MakeSpread(over);
   row.changes_per_day = MakeSpread(changes);
@@ -151,7 +155,8 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
     e_rbc += n.season.energy_kwh / static_cast<double>(norms.size());
     p_rbc += n.season.abs_pmv / static_cast<double>(norms.size());
   }
-  row.energy_savings_pct = 100.0 * (1.0 - row.energy_kwh.mean / e_rbc);
+  // Against the same term J uses: the bill's saving when billed.
+  row.energy_savings_pct = 100.0 * (1.0 - EnergyTerm(row.energy_kwh.mean, row.cost_eur.mean, billed) / e_rbc);
   row.comfort_savings_pct = 100.0 * (1.0 - row.mean_abs_pmv.mean / p_rbc);
   return row;
 }
@@ -159,7 +164,7 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
 CompareCell MakeCell(const CompareOptions& o, const std::vector<Job>& jobs, Season s, int t) {
   const SeasonRuns runs(jobs, s);
   std::vector<SeedNorms> norms;
-  for (size_t k = 0; k < o.seeds.size(); ++k) norms.push_back(NormsOf(runs, k, o.first_days));
+  for (size_t k = 0; k < o.seeds.size(); ++k) norms.push_back(NormsOf(runs, k, o.first_days, o.tariff != nullptr));
   CompareCell cell;
   cell.season = s;
   cell.tradeoff = o.tradeoffs[static_cast<size_t>(t)];
@@ -217,6 +222,7 @@ Result<CompareResult> RunCompare(const CompareOptions& o) {
     if (!j.status.ok()) return j.status;
   CompareResult result;
   result.seeds = o.seeds;
+  result.tariff = tariff::BillingSource(o.tariff);
   for (Season s : o.seasons)
     for (size_t t = 0; t < o.tradeoffs.size(); ++t) result.cells.push_back(MakeCell(o, jobs, s, static_cast<int>(t)));
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -19,6 +19,7 @@ namespace plugtherm::sim::experiment {
 struct CompareOptions {
   const building::BuildingSpec* building = nullptr;
   const weather::WeatherSeries* weather = nullptr;
+  const tariff::Tariff* tariff = nullptr;  // null: J's energy term is kWh (RunOptions::tariff)
   std::vector<Season> seasons = {Season::kWinter, Season::kSummer};
   std::vector<uint64_t> seeds = {1, 2, 3};
   std::vector<double> tradeoffs = {0.0, 0.5, 1.0};
@@ -46,7 +47,7 @@ struct Spread {
 
 struct ControllerRow {
   std::string controller;  // rbc:C, schedule, oracle, nfq, nfq-paper
-  Spread j, first_days_j, energy_kwh, mean_abs_pmv, share_over_075, changes_per_day, reversals_per_day, retrains;
+  Spread j, first_days_j, energy_kwh, cost_eur, mean_abs_pmv, share_over_075, changes_per_day, reversals_per_day, retrains;
   // Shares of the occupied steps whose move the learnt parts chose: the response model or the
   // network (learnt), the network alone (network).
   Spread learnt_share, network_share;
@@ -67,6 +68,7 @@ struct CompareCell {
 struct CompareResult {
   std::vector<CompareCell> cells;  // season-major, then tradeoff
   std::vector<uint64_t> seeds;
+  std::string tariff;  // tariff::BillingSource: what J's energy term is
   double wall_seconds = 0;
 };
 

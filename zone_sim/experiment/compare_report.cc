@@ -22,6 +22,7 @@ nlohmann::json ToJson(const ControllerRow& r) {
           {"j", ToJson(r.j)},
           {"first_week_j", ToJson(r.first_days_j)},
           {"energy_kwh", ToJson(r.energy_kwh)},
+          {"cost_eur", ToJson(r.cost_eur)},
           {"mean_abs_pmv", ToJson(r.mean_abs_pmv)},
           {"share_abs_pmv_gt_0_75", ToJson(r.share_over_075)},
           {"setpoint_changes_per_day", ToJson(r.changes_per_day)},
@@ -54,7 +55,7 @@ nlohmann::json CompareToJson(const CompareResult& r) {
                      {"nfq_j_over_rule_alone", Number(nfq && rule ? nfq->j.mean / rule->j.mean : NAN)},
                      {"controllers", rows}});
   }
-  return {{"seeds", r.seeds}, {"wall_seconds", r.wall_seconds}, {"cells", cells}};
+  return {{"seeds", r.seeds}, {"tariff", r.tariff}, {"wall_seconds", r.wall_seconds}, {"cells", cells}};
 }
 
 std::string CompareToMarkdown(const CompareResult& r) {

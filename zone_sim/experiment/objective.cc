@@ -13,6 +13,7 @@ Window FirstDays(const RunResult& r, int days) {
   for (const TrajectoryPoint& p : r.trajectory) {
     if (p.time >= end) break;
     w.energy_kwh += p.energy_kwh;
+    w.cost_eur += p.cost_eur;
     if (p.occupied && std::isfinite(p.pmv)) {
       pmv_sum += std::fabs(p.pmv);
       ++occupied;

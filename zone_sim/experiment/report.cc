@@ -9,6 +9,7 @@ namespace plugtherm::sim::experiment {
 nlohmann::json ToJson(const Kpis& k) {
   return {{"energy_kwh", k.energy_kwh},
           {"energy_kwh_m2", k.energy_kwh_m2},
+          {"cost_eur", k.cost_eur},
           {"mean_abs_pmv", k.mean_abs_pmv},
           {"frac_abs_pmv_gt_0_5", k.frac_abs_pmv_gt_0_5},
           {"frac_abs_pmv_gt_0_75", k.frac_abs_pmv_gt_0_75},
@@ -32,6 +33,13 @@ nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {
   j["zones"] = o.zones;
   j["building"] = o.building->name;
   j["weather"] = o.weather->epw().name;
+  j["tariff"] = tariff::BillingSource(o.tariff);
+  // BOPTEST's own KPIs (its kpi_calculator), so a run sits beside BOPTEST results: total cost
+  // and energy per m2 of floor, and thermal discomfort in K h per zone.
+  const double floor_m2 = o.building->floor_area_m2 * static_cast<double>(std::max(1, o.zones));
+  j["boptest"] = {{"cost_tot", r.total.cost_eur / floor_m2},
+                  {"ener_tot", r.total.energy_kwh / floor_m2},
+                  {"tdis_tot", r.total.discomfort_kh / static_cast<double>(std::max(1, o.zones))}};
   j["wall_seconds"] = r.wall_seconds;
   j["threads"] = r.threads;
   j["distributed"] = r.distributed;

@@ -40,6 +40,7 @@ struct ZoneRun {
   std::unique_ptr<controllers::ZoneController> controller;
   std::vector<int> people;
   double last_energy = 0;
+  double last_running_s = 0;
   Kpis kpis;
   double abs_pmv_sum = 0;
   int64_t over_05 = 0, over_075 = 0;
@@ -85,6 +86,7 @@ Kpis Total(const std::vector<ZoneRun>& zones, const building::BuildingSpec& b) {
   double pmv = 0, o5 = 0, o75 = 0, msatd = 0;
   for (const ZoneRun& z : zones) {
     t.energy_kwh += z.kpis.energy_kwh;
+    t.cost_eur += z.kpis.cost_eur;
     t.discomfort_kh += z.kpis.discomfort_kh;
     t.occupied_steps += z.kpis.occupied_steps;
     t.retrains += z.kpis.retrains;
@@ -154,7 +156,7 @@ Result<std::vector<ZoneRun>> MakeZones(const RunOptions& o, const std::vector<Zo
     if (!controller.ok()) return controller.status();
     zone::Zone zone(b, 21.0);
     if (b.hvac.seasonal) zone.set_mode(o.season == Season::kWinter ? zone::HvacMode::kHeatingOnly : zone::HvacMode::kCoolingOnly);
-    zones.push_back(ZoneRun{zone, std::move(controller).value(), DrawPeople(b, drivers, setup.config.seed ^ 0x9e3779b9ULL), 0.0,
+    zones.push_back(ZoneRun{zone, std::move(controller).value(), DrawPeople(b, drivers, setup.config.seed ^ 0x9e3779b9ULL), 0.0, 0.0,
                             Kpis{}, 0.0, 0, 0, std::nullopt, setup.config.bounds.Clamp(21.0)});
     if (o.occupant) zones.back().occupant.emplace(*o.occupant, kYearStart + SeasonStartSecond(o.season));
   }
@@ -186,6 +188,7 @@ class SeasonZones final : public SteppedZones {
     ctx.occupied = config_.IsOccupiedHour(ToCivil(ctx.now).hour);
     const double radiant = config_.radiant_sensor ? z.zone.mean_radiant_c() : std::numeric_limits<double>::quiet_NaN();
     ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy};
+    ctx.device_running_s = z.last_running_s;
     ctx.zone = &z.zone;
     ctx.drivers = &drivers_;
     ctx.people = &z.people;
@@ -213,18 +216,24 @@ class SeasonZones final : public SteppedZones {
     const zone::ZoneStepResult r = z.zone.Step(d, kStepSeconds, cmd.hvac, z.people[static_cast<size_t>(s)], Coupling(i, s));
     air_[(s + 1) % 2][i] = z.zone.air_c();
     z.last_energy = r.electricity_kwh;
+    z.last_running_s = r.running_s;
     if (warmup) return Status::Ok();
     z.kpis.energy_kwh += r.electricity_kwh;
+    const double cost_eur = r.electricity_kwh * PriceEurKwh(d);
+    z.kpis.cost_eur += cost_eur;
     if (std::isfinite(cmd.setpoint_c)) z.last_setpoint_c = cmd.setpoint_c;
     if (occupied) AccumulateComfort(z, r, *o_.building, config_.comfort, civil.month, o_.season == Season::kSummer);
     if (occupied && control::IsNetworkSource(cmd.source)) ++z.kpis.network_decisions;
     if (occupied && cmd.source == control::SetpointSource::kNetwork) ++z.kpis.network_departures;
     if (occupied && cmd.source == control::SetpointSource::kModel) ++z.kpis.model_decisions;
-    if (i == 0) RecordZone0(s, now, civil, occupied, d, cmd, r);
+    if (i == 0) RecordZone0(s, now, civil, occupied, d, cmd, r, cost_eur);
     return Status::Ok();
   }
 
  private:
+  double PriceEurKwh(const zone::DriverStep& d) const {
+    return o_.tariff != nullptr ? o_.tariff->MeanEurKwh(d.seconds_of_year, kStepSeconds) : tariff::kDefaultFlatEurKwh;
+  }
   double Coupling(size_t i, int64_t s) const {
     const std::vector<double>& before = air_[s % 2];
     double coupling = 0;
@@ -235,7 +244,7 @@ class SeasonZones final : public SteppedZones {
 
   // Zone 0's trajectory (when recorded) and its mean squared TD error per day.
   void RecordZone0(int64_t s, LocalSeconds now, const CivilTime& civil, bool occupied, const zone::DriverStep& d,
-                   const controllers::ControllerCommand& cmd, const zone::ZoneStepResult& r) {
+                   const controllers::ControllerCommand& cmd, const zone::ZoneStepResult& r, double cost_eur) {
     if (std::isfinite(cmd.td_error)) {
       day_td2_ += cmd.td_error * cmd.td_error;
       ++day_td_n_;
@@ -243,7 +252,7 @@ class SeasonZones final : public SteppedZones {
     if (o_.record_trajectory) {
       auto pmv = config_.comfort.Pmv(r.air_c, r.relative_humidity_pct, r.mean_radiant_c, civil.month);
       result_.trajectory.push_back({now, d.outdoor_c, d.ghi_w_m2, r.air_c, r.mean_radiant_c, r.relative_humidity_pct,
-                                    pmv.ok() ? *pmv : NAN, cmd.setpoint_c, r.electricity_kwh, occupied, cmd.source});
+                                    pmv.ok() ? *pmv : NAN, cmd.setpoint_c, r.electricity_kwh, cost_eur, occupied, cmd.source});
     }
     const int64_t done = s + 1 - timeline_.warmup_steps;
     if (done % kStepsPerDay != 0) return;

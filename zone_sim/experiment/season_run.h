@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/control/controller_config.h"
+#include "core/tariff/tariff.h"
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/controllers/controller_factory.h"
 #include "zone_sim/occupants/occupant.h"
@@ -38,6 +39,9 @@ struct RunOptions {
   uint64_t seed = 1;
   controllers::ControllerSpec controller;
   control::ControllerConfig config;  // tradeoff, seed etc. for nfq and oracle; hours follow the building
+  // What each step's electricity costs; null: tariff::kDefaultFlatEurKwh, and J's energy term
+  // stays the energy (objective.h).
+  const tariff::Tariff* tariff = nullptr;
   std::string book_dir;              // NFQ books as files here; empty: in memory
   bool record_trajectory = false;    // every step of zone 0
   // One occupant per zone who changes the set-point by hand (learning controllers only).
@@ -48,6 +52,7 @@ struct RunOptions {
 struct Kpis {
   double energy_kwh = 0;
   double energy_kwh_m2 = 0;
+  double cost_eur = 0;  // every step's electricity at its price (RunOptions::tariff)
   double mean_abs_pmv = 0;
   double frac_abs_pmv_gt_0_5 = 0;
   double frac_abs_pmv_gt_0_75 = 0;
@@ -66,7 +71,7 @@ struct Kpis {
 
 struct TrajectoryPoint {
   LocalSeconds time;
-  double outdoor_c, ghi_w_m2, air_c, mean_radiant_c, rh_pct, pmv, setpoint_c, energy_kwh;
+  double outdoor_c, ghi_w_m2, air_c, mean_radiant_c, rh_pct, pmv, setpoint_c, energy_kwh, cost_eur;
   bool occupied;
   control::SetpointSource source;
 };

@@ -1,6 +1,9 @@
 #include "zone_sim/experiment/season_run.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -60,6 +63,38 @@ TEST(SeasonRun, ComfortIsBestNearNeutralSetpoints) {
   const double hot = Simulate("rbc:27", Season::kSummer, 14).total.mean_abs_pmv;
   EXPECT_LT(mid, cold);
   EXPECT_LT(mid, hot);
+}
+
+// Every step is billed at its own price: under a tariff free at night and 1 EUR/kWh by day, the
+// bill is the day's energy alone; without a tariff it is the flat default's.
+TEST(SeasonRun, EveryStepIsBilledAtItsPrice) {
+  const auto csv = std::filesystem::temp_directory_path() / ("plugtherm_day_tariff_" + std::to_string(getpid()) + ".csv");
+  std::string rows = "time,day_only\n";
+  for (int day = 0; day < 365; ++day)
+    rows += fmt::format("{},0\n{},1\n", day * 86400, day * 86400 + 7 * 3600) + fmt::format("{},0\n", day * 86400 + 22 * 3600);
+  std::ofstream(csv) << rows;
+  auto day_only = tariff::Tariff::Load(csv.string());
+  ASSERT_TRUE(day_only.ok()) << day_only.status().ToString();
+  RunOptions o;
+  o.building = &Athens().building;
+  o.weather = &Athens().weather;
+  o.days = 4;
+  o.controller = *controllers::ParseControllerSpec("schedule");
+  o.record_trajectory = true;
+  auto flat = RunSeason(o);
+  o.tariff = &*day_only;
+  auto billed = RunSeason(o);
+  ASSERT_TRUE(flat.ok() && billed.ok());
+  double day_kwh = 0, all_kwh = 0;
+  for (const TrajectoryPoint& p : billed->trajectory) {
+    const int hour = ToCivil(p.time).hour;
+    if (hour >= 7 && hour < 22) day_kwh += p.energy_kwh;
+    all_kwh += p.energy_kwh;
+  }
+  EXPECT_GT(all_kwh - day_kwh, 0.5) << "the schedule heats before 07:00 too: the night must cost nothing";
+  EXPECT_NEAR(billed->total.cost_eur, day_kwh, 1e-9);
+  EXPECT_NEAR(flat->total.cost_eur, tariff::kDefaultFlatEurKwh * flat->total.energy_kwh, 1e-9);
+  std::filesystem::remove(csv);
 }
 
 TEST(SeasonRun, CountsOccupiedStepsOfTheSeason) {

@@ -35,6 +35,7 @@ RunOptions SeasonOptions(const Table1Options& o, const Table1Run& j) {
   RunOptions ro;
   ro.building = o.building;
   ro.weather = o.weather;
+  ro.tariff = o.tariff;
   ro.season = j.season;
   ro.days = o.days;
   ro.seed = o.seed;

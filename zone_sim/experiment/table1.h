@@ -36,6 +36,7 @@ inline constexpr Table1PaperRow kTable1Paper[] = {
 struct Table1Options {
   const building::BuildingSpec* building = nullptr;
   const weather::WeatherSeries* weather = nullptr;
+  const tariff::Tariff* tariff = nullptr;  // bills every run (cost_eur); Table 1's savings stay kWh and PMV
   uint64_t seed = 1;
   // The learning controllers' settings; tradeoff and seed are set per run.
   control::ControllerConfig paper;  // nfq-paper

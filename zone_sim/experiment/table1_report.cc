@@ -263,6 +263,7 @@ nlohmann::json Table1ToJson(const Table1Options& o, const std::vector<Table1Run>
   j["building"] = o.building->name;
   j["weather"] = o.weather->epw().name;
   j["seed"] = o.seed;
+  j["tariff"] = tariff::BillingSource(o.tariff);
   j["days"] = o.days;
   for (Season s : kTable1Seasons) j["seasons"][ToString(s)] = SeasonJson(runs, s);
   return j;

@@ -41,6 +41,10 @@ ZoneStepResult Zone::Step(const DriverStep& d, int dt_s, const HvacCommand& cmd,
   StepMoisture(d, dt_s, people, r.cooling_w > 0, r);
   const double electric_w = r.heating_w / cop_h + (r.cooling_w + r.latent_w) / cop_c;
   r.electricity_kwh = electric_w * dt_s / 3.6e6;
+  double duty = 0;  // no heat, no division: a capacity may be 0
+  if (r.heating_w > 0) duty = r.heating_w / s.hvac.heating_capacity_w;
+  else if (r.cooling_w > 0) duty = (r.cooling_w + r.latent_w) / s.hvac.cooling_capacity_w;
+  r.running_s = std::clamp(duty, 0.0, 1.0) * dt_s;
   return r;
 }
 

@@ -29,6 +29,9 @@ struct ZoneStepResult {
   double heating_w, cooling_w;  // sensible thermal power delivered (cooling as a positive number)
   double latent_w;              // moisture removed by the coil, as heat
   double electricity_kwh;       // during the step
+  // Seconds of the step an on/off heat pump at its capacity runs to deliver this heat: the
+  // running time a relay or a radiator valve reports, the only energy clue of a home without a meter.
+  double running_s;
 };
 
 class Zone {
