@@ -20,6 +20,7 @@ add_library(plugtherm_core STATIC
   control/action_selector.cc
   control/response_model.cc
   control/manual_hold.cc
+  control/warm_up.cc
   control/occupant_preference.cc
   control/setpoint_source.cc
   control/reading_rules.cc

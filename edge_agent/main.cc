@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   int domain = -1;
   double tradeoff = 0, timeout = 0;
   uint64_t seed = 0;
-  int occupied_from = 0, occupied_until = 0;
+  int occupied_from = 0, occupied_until = 0, precondition = 0;
   std::string state_dir, profile, security;
   bool lockstep = false;
   using plugtherm::cli::kCount;
@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
       app.add_option("--occupied-from", occupied_from, "first controlled hour (key occupied_from_hour)")->check(kCount);
   CLI::Option* until_flag =
       app.add_option("--occupied-until", occupied_until, "end of the controlled hours (key occupied_until_hour)")->check(kCount);
+  CLI::Option* precondition_flag =
+      app.add_option("--precondition-hours", precondition, "hours before occupancy the heat pump may run (key precondition_hours)")
+          ->check(kCount);
   app.add_flag("--lockstep", lockstep, "simulated time: follow ZoneState.time_s instead of the wall clock");
   bool exit_with_parent = false;
   app.add_flag("--exit-with-parent", exit_with_parent, "stop when the parent process is gone (plugtherm-sim uses it)");
@@ -84,6 +87,7 @@ int main(int argc, char** argv) {
   if (seed_flag->count() > 0) config.controller.seed = seed;
   if (from_flag->count() > 0) config.controller.occupied_from_hour = occupied_from;
   if (until_flag->count() > 0) config.controller.occupied_until_hour = occupied_until;
+  if (precondition_flag->count() > 0) config.controller.precondition_hours = precondition;
   if (lockstep) config.lockstep = true;
   if (exit_with_parent) config.exit_with_parent = true;
 

@@ -79,9 +79,10 @@ add_test(NAME cli.sim_commands COMMAND ${CMAKE_COMMAND}
 # its pid) is checked over every test source.
 add_test(NAME meta.test_domains COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/meta/test_domains.sh ${PROJECT_SOURCE_DIR})
 set(SIM_DATA ${PROJECT_SOURCE_DIR}/zone_sim/data)
-# Past the rule's two days, so that the learnt response model decides (MODEL_DECIDES).
+# Past the rule's two days, so that the learnt response model decides (MODEL_DECIDES); the agents
+# warm the rooms up two hours before occupancy as the in-process controllers do.
 add_test(NAME integration.lockstep_equality COMMAND ${CMAKE_COMMAND}
-  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=171 -DDAYS=4 "-DCONTROLLER_TOML=prior_days = 2" -DMODEL_DECIDES=1
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=171 -DDAYS=4 "-DCONTROLLER_TOML=prior_days = 2|precondition_hours = 2" -DMODEL_DECIDES=1
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_equality -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 # A non-default network: the trainer must read it from --controller-config too, or it refuses.
 # With a one-day prior, nfq-network's network decides from the second day (NETWORK_DECIDES).

@@ -114,6 +114,7 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
           {"period_s", D(c.period_s), 1, 3600},
           {"occupied_from_hour", D(c.occupied_from_hour), 0, 23},
           {"occupied_until_hour", D(c.occupied_until_hour), D(c.occupied_from_hour) + 1, 24},
+          {"precondition_hours", D(c.precondition_hours), 0, 12},
           {"min_transitions_to_train", D(c.min_transitions_to_train), 1, 100000},
           {"metabolic_rate_met", a.metabolic_rate_met, 0.8, 4},
           {"air_speed_m_s", a.air_speed_m_s, 0, 1},

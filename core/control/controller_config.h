@@ -38,6 +38,16 @@ struct ControllerConfig {
   int occupied_until_hour = 21;
   // The controlled hours [occupied_from_hour, occupied_until_hour) of the local day.
   bool IsOccupiedHour(int hour) const { return hour >= occupied_from_hour && hour < occupied_until_hour; }
+  // The heat pump may run in the precondition_hours before occupancy begins, so the rooms are
+  // warm (or cool) when people arrive, as Nest's Early-On and ecobee's Smart Recovery do. Comfort
+  // is scored in occupied hours only; the energy of every hour counts. 0: off until occupancy.
+  int precondition_hours = 0;
+  bool IsWarmUpHour(int hour) const {
+    if (IsOccupiedHour(hour)) return false;
+    for (int ahead = 1; ahead <= precondition_hours; ++ahead)
+      if (IsOccupiedHour((hour + ahead) % 24)) return true;
+    return false;
+  }
   // A pending transition older than this many periods is dropped rather than learned from
   // (the observation that would close it is missing).
   int max_transition_gap_periods = 2;

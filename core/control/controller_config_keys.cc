@@ -37,6 +37,7 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("period_s", cc.period_s);
   k.Get("occupied_from_hour", cc.occupied_from_hour);
   k.Get("occupied_until_hour", cc.occupied_until_hour);
+  k.Get("precondition_hours", cc.precondition_hours);
   k.Get("metabolic_rate_met", cc.comfort.metabolic_rate_met);
   k.Get("air_speed_m_s", cc.comfort.air_speed_m_s);
   k.Get("clothing_winter_clo", cc.comfort.clothing_winter_clo);

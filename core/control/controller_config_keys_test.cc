@@ -52,7 +52,8 @@ TEST(ControllerConfigKeys, ValuesOutsideTheirRangeAreNamed) {
                            "summer_last_month = 13", "prior_exponent = 0.0", "guard_band = 0.9", "hidden_units = [300]",
                            "nfq_epochs = 2.5", "nfq_iterations = 1000000000", "clothing_winter_clo = 10.0",
                            "hidden_units = [4, 4, 4, 4, 4, 4, 4, 4, 4]", "period_s = 1.5",
-                           "seed = 1.8446744073709552e19", "seed = -1"}) {
+                           "seed = 1.8446744073709552e19", "seed = -1", "precondition_hours = 13",
+                           "precondition_hours = -1"}) {
     for (ControllerVariant v : {ControllerVariant::kNfq, ControllerVariant::kNfqPaper}) {
       auto c = ControllerConfigFor(v, Write(std::string(line) + "\n"));
       ASSERT_FALSE(c.ok()) << line;
@@ -62,6 +63,18 @@ TEST(ControllerConfigKeys, ValuesOutsideTheirRangeAreNamed) {
       EXPECT_TRUE(named) << line << ": " << c.status().message();
     }
   }
+}
+
+// Warm-up hours run up to occupancy, across midnight too.
+TEST(ControllerConfigKeys, WarmUpHoursLeadUpToOccupancy) {
+  auto c = ControllerConfigFor(ControllerVariant::kNfq, Write("precondition_hours = 3\noccupied_from_hour = 1\n"));
+  ASSERT_TRUE(c.ok()) << c.status().ToString();
+  std::vector<int> warm;
+  for (int h = 0; h < 24; ++h)
+    if (c->IsWarmUpHour(h)) warm.push_back(h);
+  EXPECT_EQ(warm, (std::vector<int>{0, 22, 23}));
+  c->precondition_hours = 0;
+  for (int h = 0; h < 24; ++h) EXPECT_FALSE(c->IsWarmUpHour(h)) << h;
 }
 
 // The file's `controller` key picks the preset; asking for another variant is an error.

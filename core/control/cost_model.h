@@ -18,6 +18,8 @@ class CostModel {
   double Cost(double energy_kwh, double abs_pmv) const {
     return tradeoff_ * energy_.Standardise(energy_kwh) + (1.0 - tradeoff_) * abs_pmv_.Standardise(abs_pmv);
   }
+  // The energy half alone: a step that uses energy but is not scored for comfort (a warm-up).
+  double EnergyCost(double energy_kwh) const { return tradeoff_ * energy_.Standardise(energy_kwh); }
   double tradeoff() const { return tradeoff_; }
   void set_tradeoff(double tradeoff) { tradeoff_ = tradeoff; }
   const learning::RunningScaler& energy_scaler() const { return energy_; }

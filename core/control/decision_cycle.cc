@@ -7,6 +7,7 @@
 
 #include "core/control/reading_rules.h"
 #include "core/control/training_set.h"
+#include "core/control/warm_up.h"
 
 namespace plugtherm::control {
 namespace {
@@ -179,10 +180,14 @@ Status DecisionCycle::SetTradeoff(double tradeoff) {
 Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> manual_setpoint_c) {
   const LocalSeconds now = clock_->Now();
   const bool occupied = Occupied(now);
+  // Before occupancy the heat pump warms the rooms to the set-point the day will start from; no
+  // move is chosen and no transition recorded (comfort in an empty room teaches nothing).
+  const bool warming = !occupied && config_.IsWarmUpHour(ToCivil(now).hour);
+  if (warming) setpoint_c_ = WarmUpSetpoint(config_, transitions_, setpoint_c_);  // and the day starts from it
   Decision d;
   d.setpoint_c = setpoint_c_;
-  d.hvac_on = occupied;
-  d.source = occupied ? SetpointSource::kHold : SetpointSource::kUnoccupied;
+  d.hvac_on = occupied || warming;
+  d.source = occupied ? SetpointSource::kHold : warming ? SetpointSource::kWarmUp : SetpointSource::kUnoccupied;
   d.epsilon = epsilon_.epsilon();
 
   d.input_status = Validate(obs);

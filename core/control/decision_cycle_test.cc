@@ -120,6 +120,37 @@ TEST(DecisionCycle, UnoccupiedTurnsHvacOffAndClosesTheLastTransition) {
   EXPECT_EQ(f.cycle->transitions().size(), 1u);
 }
 
+// precondition_hours: in the hours before occupancy the heat pump runs, at the set-point the last
+// morning settled on (an hour in), and nothing is learnt from the empty rooms.
+TEST(DecisionCycle, WarmsUpBeforeOccupancyToWhereTheLastMorningSettled) {
+  ControllerConfig config = PresetConfig(ControllerVariant::kPmvRule);
+  config.precondition_hours = 2;
+  Fixture f(config);
+  Observation cold = Comfortable();
+  cold.indoor_c = 18;  // the rule raises the set-point this first morning
+  for (int i = 0; i < 6; ++i) f.Step(cold);  // 06:00 .. 06:50
+  const double morning_c = f.cycle->transitions().back().setpoint_c;
+  EXPECT_GT(morning_c, config.initial_setpoint_c) << "the rule did not move: the test shows nothing";
+  f.clock.Set(FromCivil(2021, 1, 4, 19, 0));
+  Observation warm = Comfortable();
+  warm.indoor_c = 26;  // and lowers it by the evening
+  for (int i = 0; i < 12; ++i) f.Step(warm);
+  ASSERT_LT(f.cycle->setpoint_c(), morning_c);
+  const size_t learnt = f.cycle->transitions().size();
+  for (const auto& [hour, on] : {std::pair{2, false}, {3, false}, {4, true}, {5, true}}) {
+    f.clock.Set(FromCivil(2021, 1, 5, hour, 30));
+    const Decision d = f.cycle->Step(cold);
+    EXPECT_EQ(d.hvac_on, on) << hour;
+    EXPECT_EQ(d.source, on ? SetpointSource::kWarmUp : SetpointSource::kUnoccupied) << hour;
+    if (on) EXPECT_EQ(d.setpoint_c, morning_c) << hour;
+  }
+  EXPECT_EQ(f.cycle->transitions().size(), learnt) << "a warm-up step was learnt from";
+  ControllerConfig off = PresetConfig(ControllerVariant::kPmvRule);
+  Fixture g(off);
+  g.clock.Set(FromCivil(2021, 1, 5, 5, 30));
+  EXPECT_FALSE(g.cycle->Step(cold).hvac_on) << "without precondition_hours the rooms stay off until occupancy";
+}
+
 TEST(DecisionCycle, SetpointStaysInBoundsWhateverHappens) {
   ControllerConfig cfg;
   cfg.exploration.initial_epsilon = 1.0;

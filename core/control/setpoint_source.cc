@@ -16,6 +16,7 @@ const char* ToString(SetpointSource s) {
     case SetpointSource::kNetwork: return "network";
     case SetpointSource::kNetworkKeptRule: return "network-kept-rule";
     case SetpointSource::kModel: return "model";
+    case SetpointSource::kWarmUp: return "warm-up";
   }
   return "unknown";
 }

@@ -22,9 +22,11 @@ enum class SetpointSource : uint8_t {
   kNetwork = 9,         // the network departed from the rule's move
   kNetworkKeptRule = 10,  // the network was asked and kept the rule's move
   kModel = 11,          // the rule on the PMV its learnt response model predicts
+  kWarmUp = 12,         // before occupancy, heating (cooling) toward it (precondition_hours)
 };
-// The highest value: what a received or stored source is checked against.
-inline constexpr SetpointSource kLastSetpointSource = SetpointSource::kModel;
+// The highest value: what a received source is checked against. A warm-up step records no
+// transition, so the book's sources end at kModel.
+inline constexpr SetpointSource kLastSetpointSource = SetpointSource::kWarmUp;
 const char* ToString(SetpointSource s);
 // Sources in which the network chose the move (the network's share).
 inline bool IsNetworkSource(SetpointSource s) {

@@ -90,14 +90,14 @@ Status CheckZone(const char* type, const std::string& zone_id) {
 
 double D(int64_t v) { return static_cast<double>(v); }
 
-// A transition's source is a learning controller's move (never a hold or an unoccupied step,
-// which close no transition, nor a baseline's policy), and manual exactly when marked manual.
+// A transition's source is a learning controller's move (never a hold, an unoccupied or a warm-up
+// step, which close no transition, nor a baseline's policy), and manual exactly when marked manual.
 Status CheckTransitionSource(const msg::Transition& m) {
   const uint8_t v = m.source();
   const bool known = v <= static_cast<uint8_t>(control::kLastSetpointSource);
   const auto s = static_cast<control::SetpointSource>(v);
   const bool possible = known && s != control::SetpointSource::kHold && s != control::SetpointSource::kUnoccupied &&
-                        s != control::SetpointSource::kPolicy;
+                        s != control::SetpointSource::kPolicy && s != control::SetpointSource::kWarmUp;
   if (!possible || m.manual() != (s == control::SetpointSource::kManual))
     return Status::InvalidArgument(
         fmt::format("transition {} #{}: source {} with manual {}", m.zone_id(), m.seq(), v, m.manual() ? 1 : 0));

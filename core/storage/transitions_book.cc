@@ -38,8 +38,9 @@ const StoreSchema kBookSchema{"transitions book", "book_meta", {"transitions", "
                               {{1, "ALTER TABLE transitions ADD COLUMN manual INTEGER NOT NULL DEFAULT 0 CHECK (manual IN (0, 1));"},
                                {2, "ALTER TABLE transitions ADD COLUMN source INTEGER NOT NULL DEFAULT 7 CHECK (source BETWEEN 0 AND 11); "
                                    "UPDATE transitions SET source = 5 WHERE manual = 1;"}}};
-// The schema's CHECKs and its migration name the sources' range.
-static_assert(static_cast<int>(control::kLastSetpointSource) == 11 && static_cast<int>(control::SetpointSource::kManual) == 5 &&
+// The schema's CHECKs and its migration name the sources' range: a transition's source is at
+// most kModel (a warm-up step, the one source after it, records none; dds::CheckReceived).
+static_assert(static_cast<int>(control::SetpointSource::kModel) == 11 && static_cast<int>(control::SetpointSource::kManual) == 5 &&
               static_cast<int>(control::SetpointSource::kRule) == 7);
 
 control::Transition ReadRow(sqlite3_stmt* s) {

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <fmt/format.h>
 #include <memory>
+#include <optional>
 
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/cli/scenario_inputs.h"
@@ -23,6 +24,7 @@ struct CompareArgs {
   std::vector<std::string> learning = {"nfq-paper", "pmv-rule", "nfq"};
   int days = 0;
   int threads = 2;
+  std::optional<int> precondition_hours;
 };
 
 Result<uint64_t> ParseSeed(const std::string& text) {
@@ -73,6 +75,8 @@ int RunCompareCommand(const CompareArgs& a) {
   o.learning = a.learning;
   o.nfq = *nfq;
   o.paper = *paper;
+  // Every controller's, the baselines' too (they follow the nfq config's hours).
+  if (a.precondition_hours) o.nfq.precondition_hours = o.paper.precondition_hours = *a.precondition_hours;
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { PrintErr("{}\n", line); };
@@ -98,6 +102,8 @@ void RegisterCompareCommand(CLI::App& app) {
   cmd->add_option("--learning", args->learning, "the learning controllers to run (default: nfq-paper pmv-rule nfq)")
       ->check(plugtherm::cli::kControllerName);
   cmd->add_option("--days", args->days, "only the first N days of each season")->check(CLI::Range(1, 92));
+  cmd->add_option("--precondition-hours", args->precondition_hours,
+                  "every controller may run the heat pump this many hours before occupancy (key precondition_hours)");
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));
   cmd->final_callback([args] { throw CLI::RuntimeError(RunCompareCommand(*args)); });
 }

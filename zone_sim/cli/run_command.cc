@@ -40,15 +40,17 @@ struct RunArgs {
   std::string child_prefix;
   std::string security;
   std::optional<double> occupant_preference;
+  std::optional<int> precondition_hours;
 };
 
 // What makes two distributed runs the same run: every argument that changes a result.
 std::string RunManifest(const RunArgs& a) {
   auto absolute = [](const std::string& p) { return p.empty() ? p : std::filesystem::absolute(p).string(); };
   return fmt::format("building {}\nweather {}\ncontroller-config {}\nseason {}\ncontroller {}\ntradeoff {}\nseed {}\n"
-                     "zones {}\ndays {}\nno-energy-meter {}\ntariff {}\n",
+                     "zones {}\ndays {}\nno-energy-meter {}\ntariff {}\nprecondition-hours {}\n",
                      absolute(a.scenario.building), absolute(a.scenario.weather), absolute(a.scenario.controller_config),
-                     a.season, a.controller, a.tradeoff, a.seed, a.zones, a.days, a.no_energy_meter, a.scenario.tariff);
+                     a.season, a.controller, a.tradeoff, a.seed, a.zones, a.days, a.no_energy_meter, a.scenario.tariff,
+                     a.precondition_hours ? std::to_string(*a.precondition_hours) : "config");
 }
 
 // What the heat pump's plate says, as a user puts it in [device] rated_power_w: its electric
@@ -86,6 +88,7 @@ int RunRunCommand(const RunArgs& a) {
   o.config = *config;
   o.config.tradeoff = a.tradeoff;
   o.config.seed = a.seed;
+  if (a.precondition_hours) o.config.precondition_hours = *a.precondition_hours;
   o.record_trajectory = !a.csv.empty();
   if (a.occupant_preference) {
     o.occupant.emplace();
@@ -151,6 +154,9 @@ void RegisterRunCommand(CLI::App& app) {
                   "an occupant per zone who feels neutral at this PMV (e.g. 0.4: likes it warm) and changes the set-point by hand")
       ->check(plugtherm::cli::kFiniteNumber);
   cmd->add_option("--csv", args->csv, "every step of zone 0 as CSV");
+  cmd->add_option("--precondition-hours", args->precondition_hours,
+                  "every controller may run the heat pump this many hours before occupancy (key precondition_hours; "
+                  "comfort counts occupied hours, energy every hour)");
   cmd->add_flag("--distributed", args->distributed,
                 "run a trainer and one plugtherm-edge per zone as processes over DDS, in lockstep");
   cmd->add_option("--mqtt", args->mqtt,

@@ -23,6 +23,10 @@ bool OracleController::Occupied(int64_t seconds_of_year) const {
   return config_.IsOccupiedHour(static_cast<int>((seconds_of_year % 86400) / 3600));
 }
 
+bool OracleController::WarmUp(int64_t seconds_of_year) const {
+  return config_.IsWarmUpHour(static_cast<int>((seconds_of_year % 86400) / 3600));
+}
+
 double OracleController::AbsPmv(const zone::ZoneStepResult& r, int64_t seconds_of_year) const {
   auto pmv = config_.comfort.Pmv(r.air_c, r.relative_humidity_pct, r.mean_radiant_c, MonthOf(seconds_of_year));
   return control::AbsPmvOrWorst(pmv);
@@ -47,11 +51,13 @@ OracleController::Path OracleController::Simulate(const StepContext& ctx, const 
   const size_t end = std::min(steps.size(), static_cast<size_t>(ctx.step + horizon_));
   for (size_t i = static_cast<size_t>(ctx.step); i < end; ++i) {
     const bool occ = Occupied(steps[i].seconds_of_year);
-    if (occ) setpoint = config_.bounds.Clamp(move(z, steps[i], setpoint));
+    const bool warm = WarmUp(steps[i].seconds_of_year);
+    if (occ || warm) setpoint = config_.bounds.Clamp(move(z, steps[i], setpoint));
     if (std::isnan(first)) first = setpoint;
-    const auto cmd = occ ? zone::HvacCommand::Setpoint(setpoint) : zone::HvacCommand::Off();
+    const auto cmd = occ || warm ? zone::HvacCommand::Setpoint(setpoint) : zone::HvacCommand::Off();
     const auto r = z.Step(steps[i], ctx.drivers->dt_s, cmd, (*ctx.people)[i]);
     if (occ) total += cost_.Cost(r.electricity_kwh, AbsPmv(r, steps[i].seconds_of_year + ctx.drivers->dt_s));
+    if (warm) total += cost_.EnergyCost(r.electricity_kwh);
   }
   return {total, first};
 }
@@ -79,7 +85,7 @@ ControllerCommand OracleController::Decide(const StepContext& ctx) {
                                    MonthOf(ctx.drivers->steps[static_cast<size_t>(ctx.step)].seconds_of_year));
     cost_.Observe(ctx.observation.energy_kwh, control::AbsPmvOrWorst(pmv));
   }
-  if (!ctx.occupied) return {zone::HvacCommand::Off(), NAN, control::SetpointSource::kUnoccupied, NAN, 0};
+  if (!ctx.occupied && !ctx.warm_up) return {zone::HvacCommand::Off(), NAN, control::SetpointSource::kUnoccupied, NAN, 0};
   Path best{std::numeric_limits<double>::infinity(), setpoint_c_};
   auto consider = [&best](const Path& p) {
     if (p.cost < best.cost) best = p;
@@ -88,7 +94,7 @@ ControllerCommand OracleController::Decide(const StepContext& ctx) {
     consider(SetpointPath(ctx, target));
   for (int k = -6; k <= 6; ++k) consider(PmvPath(ctx, 0.1 * k));
   setpoint_c_ = best.first_setpoint_c;
-  return {zone::HvacCommand::Setpoint(setpoint_c_), setpoint_c_, control::SetpointSource::kPolicy, NAN, 0};
+  return {zone::HvacCommand::Setpoint(setpoint_c_), setpoint_c_, Source(ctx), NAN, 0};
 }
 
 }  // namespace plugtherm::sim::controllers

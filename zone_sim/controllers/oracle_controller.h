@@ -26,6 +26,7 @@ class OracleController final : public ZoneController {
 
  private:
   bool Occupied(int64_t seconds_of_year) const;
+  bool WarmUp(int64_t seconds_of_year) const;
   double AbsPmv(const zone::ZoneStepResult& r, int64_t seconds_of_year) const;
   void SeedScaler(const StepContext& ctx);
   // The cost of a path and its first set-point.

@@ -18,6 +18,9 @@ struct StepContext {
   int64_t step = 0;             // index into drivers
   LocalSeconds now = 0;         // local civil time of the step's start
   bool occupied = false;
+  // In the config's precondition_hours before occupancy: a baseline heats (cools) to its
+  // occupied set-point, as a user sets a start time; comfort is not scored yet.
+  bool warm_up = false;
   control::Observation observation;
   const zone::Zone* zone = nullptr;
   const zone::Drivers* drivers = nullptr;

@@ -103,7 +103,8 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
                                         fmt::format("{}", o.remote_timeout_s), "--tradeoff", fmt::format("{}", a.config.tradeoff),
                                         "--seed", std::to_string(a.config.seed), "--occupied-from",
                                         std::to_string(a.config.occupied_from_hour), "--occupied-until",
-                                        std::to_string(a.config.occupied_until_hour), "--lockstep", "--exit-with-parent",
+                                        std::to_string(a.config.occupied_until_hour), "--precondition-hours",
+                                        std::to_string(a.config.precondition_hours), "--lockstep", "--exit-with-parent",
                                         "--controller", control::ToString(a.config.variant)};
     auto config_file = link->AgentConfigFile(a.zone_id);
     if (!config_file.ok()) return config_file.status();

@@ -28,6 +28,7 @@ nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {
   j["seed"] = r.seed;
   j["controller"] = o.controller.text;
   j["tradeoff"] = o.config.tradeoff;
+  j["precondition_hours"] = o.config.precondition_hours;
   j["season"] = ToString(o.season);
   j["days"] = o.days > 0 ? std::min(o.days, SeasonDays(o.season)) : SeasonDays(o.season);
   j["zones"] = o.zones;

@@ -186,6 +186,7 @@ class SeasonZones final : public SteppedZones {
     ctx.step = s;
     ctx.now = kYearStart + d.seconds_of_year;
     ctx.occupied = config_.IsOccupiedHour(ToCivil(ctx.now).hour);
+    ctx.warm_up = config_.IsWarmUpHour(ToCivil(ctx.now).hour);
     const double radiant = config_.radiant_sensor ? z.zone.mean_radiant_c() : std::numeric_limits<double>::quiet_NaN();
     ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy};
     ctx.device_running_s = z.last_running_s;

@@ -97,6 +97,42 @@ TEST(SeasonRun, EveryStepIsBilledAtItsPrice) {
   std::filesystem::remove(csv);
 }
 
+// precondition_hours: every controller may heat before occupancy, the baselines to their own
+// set-point; the first occupied hour is then warmer (its walls have warmed too), and the warm-up's
+// energy is counted.
+TEST(SeasonRun, BaselinesWarmUpBeforeOccupancy) {
+  for (const char* controller : {"rbc:22", "schedule", "oracle"}) {
+    RunOptions o;
+    o.building = &Athens().building;
+    o.weather = &Athens().weather;
+    o.days = 5;
+    o.controller = *controllers::ParseControllerSpec(controller);
+    o.record_trajectory = true;
+    auto cold = RunSeason(o);
+    o.config.precondition_hours = 2;
+    auto warmed = RunSeason(o);
+    ASSERT_TRUE(cold.ok() && warmed.ok());
+    auto first_hour = [](const RunResult& r, double& warm_up_kwh) {
+      double pmv = 0;
+      int n = 0;
+      for (const TrajectoryPoint& p : r.trajectory) {
+        const int hour = ToCivil(p.time).hour;
+        if (hour == 4 || hour == 5) warm_up_kwh += p.energy_kwh;
+        if (hour == 6) pmv += p.pmv, ++n;
+      }
+      return pmv / n;
+    };
+    double none = 0, used = 0;
+    const double cold_pmv = first_hour(*cold, none), warmed_pmv = first_hour(*warmed, used);
+    EXPECT_EQ(none, 0) << controller;
+    EXPECT_GT(used, 0.5) << controller;
+    EXPECT_GT(warmed_pmv, cold_pmv + 0.05) << controller << ": the first hour is no warmer";
+    double every_hour_kwh = 0;
+    for (const TrajectoryPoint& p : warmed->trajectory) every_hour_kwh += p.energy_kwh;
+    EXPECT_NEAR(warmed->total.energy_kwh, every_hour_kwh, 1e-9) << controller << ": the warm-up's energy is not counted";
+  }
+}
+
 TEST(SeasonRun, CountsOccupiedStepsOfTheSeason) {
   const RunResult r = Simulate("schedule", Season::kWinter, 3);
   EXPECT_EQ(r.total.occupied_steps, 3 * 15 * 6);
