@@ -10,7 +10,7 @@ PACKAGES=(
   libfmt-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libncurses-dev gnuplot-nox tmux procps iproute2 nftables
+  libncurses-dev gnuplot-nox tmux procps iproute2 nftables iptables libnetfilter-queue-dev
   libmosquitto-dev mosquitto mosquitto-clients openssl
   cyclonedds-dev cyclonedds-tools
 )

@@ -219,11 +219,37 @@ foreach(lan_case "lan 208" "discovery_client 211")
   set_tests_properties(lan.${lan_profile}.partition-beyond-lease PROPERTIES RUN_SERIAL TRUE TIMEOUT 240
     SKIP_RETURN_CODE 77 ENVIRONMENT "LAN_DAYS=16;LAN_CUT_MIN_S=25")
 endforeach()
-# 200 ms more on every host's way out (tc netem; skipped where the kernel lacks sch_netem). Each
-# lockstep step waits for a round trip, so one day is about a minute.
-add_test(NAME lan.lan.delay COMMAND ${LAN_SH} $<TARGET_FILE:plugtherm-sim> ${SIM_DATA}
-  ${CMAKE_CURRENT_BINARY_DIR}/it_lan_delay 208 lan delay)
-set_tests_properties(lan.lan.delay PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "LAN_DAYS=1")
+# A slow and lossy link: every host's way out held (netns_lan.sh says how much for each fault) by
+# plugtherm-delay-queue on NFQUEUE, which needs libnetfilter-queue; without it tc netem, where the
+# kernel has sch_netem, or skipped.
+pkg_check_modules(NETFILTER_QUEUE QUIET IMPORTED_TARGET libnetfilter_queue)
+set(LAN_DELAY_ENV "")
+if(NETFILTER_QUEUE_FOUND)
+  add_executable(plugtherm-delay-queue lan/delay_queue.cc)
+  target_include_directories(plugtherm-delay-queue PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(plugtherm-delay-queue PRIVATE PkgConfig::NETFILTER_QUEUE)
+  set(LAN_DELAY_ENV "LAN_DELAY_QUEUE=$<TARGET_FILE:plugtherm-delay-queue>")
+else()
+  message(STATUS "libnetfilter_queue not found: lan.lan.delay and the like need tc netem or are skipped")
+endif()
+# Each lockstep step waits for a round trip, so a day takes about a minute at 200 ms a path. The
+# delayed partition (100 ms, only around the cut) cuts the gateway off for a simulated day and at
+# least 25 s, beyond lan.xml's lease, and needs the Tuesday retrain after the heal.
+foreach(lan_case "lan delay 208 1" "lan jitter 208 1" "lan reorder 208 1" "lan delay-partition 208 5")
+  string(REPLACE " " ";" lan_args "${lan_case}")
+  list(GET lan_args 1 lan_fault)
+  list(GET lan_args 2 lan_domain)
+  list(GET lan_args 3 lan_days)
+  set(lan_name lan.lan.${lan_fault})
+  set(lan_env LAN_DAYS=${lan_days} ${LAN_DELAY_ENV})
+  if(lan_fault STREQUAL delay-partition)
+    set(lan_name lan.lan.delay-partition-beyond-lease)
+    list(APPEND lan_env LAN_CUT_MIN_S=25)
+  endif()
+  add_test(NAME ${lan_name} COMMAND ${LAN_SH} $<TARGET_FILE:plugtherm-sim> ${SIM_DATA}
+    ${CMAKE_CURRENT_BINARY_DIR}/it_lan_${lan_fault} ${lan_domain} lan ${lan_fault})
+  set_tests_properties(${lan_name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77 ENVIRONMENT "${lan_env}")
+endforeach()
 
 # The Raspberry Pi Zero build (scripts/build-pi.sh, into build-armel/): its unit tests and
 # --help under qemu-arm-static -cpu arm1176. Skipped, with the reason, when there is no such build.

@@ -8,8 +8,25 @@
 #              either, so the lockstep waits) | flap-trainer (the same rhythm, only zone1's path to
 #              the gateway cut, by nftables: zone1 goes on controlling) | trainer-restart (kill -9, book
 #              intact) | trainer-wipe (kill -9 and its book deleted) | loss (30 % of the packets
-#              every host receives dropped by nftables) | delay (every host sends through tc netem
-#              with LAN_DELAY_MS more delay; skipped where the kernel has no sch_netem)
+#              every host receives dropped by nftables) | delay (every packet a host sends on eth0
+#              held LAN_DELAY_MS: each path between two hosts delayed once, a round trip twice) |
+#              jitter (held 150 ms + uniform [0, 100] ms, 200 +- 50 ms a path: packets sent less than
+#              100 ms apart to one host may swap) | reorder (100 ms + uniform [0, 200] ms: packets of
+#              a burst arrive in a shuffled order; the queue must count some overtaken) |
+#              delay-partition (the gateway cut off as in partition on a link whose packets are held
+#              100 ms: from Sunday 18:00, plus the steps the undelayed run goes on while the rules go
+#              in, until the agents have remote retrains again; the cut from Monday 2:00 or an hour
+#              after the delay came on, for a simulated day, so that it holds Monday's first retrain)
+#     The delayed faults hold packets in plugtherm-delay-queue (tests/lan/delay_queue.cc, path in
+#     LAN_DELAY_QUEUE) on NFQUEUE, fed by an iptables rule (the nft queue statement needs
+#     CONFIG_NFT_QUEUE, which this VM's kernel lacks); without it, tc netem where the kernel has
+#     sch_netem (not reorder: only the queue counts what was reordered). As the delay comes on
+#     (before the run; for delay-partition on Sunday) a probe
+#     measures zone0's round trip to the gateway (a TCP SYN to a closed port and its RST, 5 times)
+#     and fails unless it lies in [2 x delay, 2 x (delay + jitter) + 100 ms]: a delay that
+#     silently did nothing fails. The rule has no queue bypass and the queue no fail-open, so a
+#     dead or overrun queue drops packets (the run stalls or fails) instead of sending them on
+#     undelayed; each queue must also be alive at the end and have released packets.
 # Hosts: <p>lan holds the bridge; <p>trainer (the gateway) the trainer (and the discovery server), <p>house the
 # simulator (it stands for the house and the Pis' sensors), <p>zone0/1 one edge agent each. Every
 # address is inside these namespaces. The simulator starts its children in their hosts with
@@ -18,15 +35,24 @@
 # Checks: the run ends with no missed set-point; per zone the trainer's book holds exactly the
 # agent's transitions (0 lost, 0 duplicated, equal rows); after the fault heals the agents get
 # remote retrains again (remote_answered rises). Prints the resynchronisation times.
-# Exit 77 (skipped) when not root or network namespaces are not available.
+# Exit 77 (skipped) when not root or network namespaces are not available, or a delayed fault has
+# no way to delay here.
 # Tunables: LAN_DAYS (6), FLAP_DOWN (12: beyond lan.xml's 10 s lease), FLAP_PERIOD (30), LAN_LOSS_PCT (30),
 # LAN_CUT_MIN_S (0: the partition lasts a simulated day and at least this many seconds of wall time,
-# e.g. beyond the participants' lease, so that each side forgets the other), LAN_DELAY_MS (200).
+# e.g. beyond the participants' lease, so that each side forgets the other), LAN_DELAY_MS and
+# LAN_JITTER_MS (the fault's, above), LAN_DELAY_SEED (1; host i's queue draws with seed + i).
 set -euo pipefail
 SIM=$1 DATA=$2 OUT=$3 DOMAIN=$4 PROFILE=$5 FAULT=$6
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 DAYS=${LAN_DAYS:-6} FLAP_DOWN=${FLAP_DOWN:-12} FLAP_PERIOD=${FLAP_PERIOD:-30} LOSS=${LAN_LOSS_PCT:-30}
-CUT_MIN_S=${LAN_CUT_MIN_S:-0} DELAY_MS=${LAN_DELAY_MS:-200}
+CUT_MIN_S=${LAN_CUT_MIN_S:-0}
+case $FAULT in
+  delay) DELAY_MS=${LAN_DELAY_MS:-200} JITTER_MS=${LAN_JITTER_MS:-0} ;;
+  delay-partition) DELAY_MS=${LAN_DELAY_MS:-100} JITTER_MS=${LAN_JITTER_MS:-0} ;;
+  jitter) DELAY_MS=${LAN_DELAY_MS:-150} JITTER_MS=${LAN_JITTER_MS:-100} ;;
+  reorder) DELAY_MS=${LAN_DELAY_MS:-100} JITTER_MS=${LAN_JITTER_MS:-200} ;;
+  *) DELAY_MS=0 JITTER_MS=0 ;;
+esac
 STEPS_PER_DAY=144  # 10-minute steps
 # Faults begin at noon of day 3, Monday 4 January 2021 (the season begins on a Friday and the
 # office is empty at the weekend), so that the cut holds occupied hours and a nightly retrain.
@@ -36,12 +62,22 @@ FAULT_AT=$((3 * STEPS_PER_DAY + STEPS_PER_DAY / 2))
 command -v ip > /dev/null || { echo "skipped: no ip (iproute2)"; exit 77; }
 P=pt$DOMAIN-
 ip netns add "${P}probe" 2> /dev/null || { echo "skipped: ip netns add fails here"; exit 77; }
-if [ "$FAULT" = delay ] && ! ip netns exec "${P}probe" tc qdisc add dev lo root netem delay 1ms 2> /dev/null; then
-  ip netns del "${P}probe"
-  # Debian 12's kernel has it as a module (sch_netem.ko in linux-image-6.1.0-*-amd64); a kernel
-  # built without CONFIG_NET_SCH_NETEM (or without modules) cannot delay packets this way.
-  echo "skipped: tc netem is not available in this kernel ($(uname -r)); try modprobe sch_netem"
-  exit 77
+delay_by=
+if ((DELAY_MS + JITTER_MS > 0)); then
+  if [ -n "${LAN_DELAY_QUEUE:-}" ] && command -v iptables > /dev/null; then
+    [ -x "$LAN_DELAY_QUEUE" ] || { ip netns del "${P}probe"; echo "netns_lan: LAN_DELAY_QUEUE=$LAN_DELAY_QUEUE is not a program"; exit 2; }
+    delay_by=queue
+  elif [ "$FAULT" != reorder ] && ip netns exec "${P}probe" tc qdisc add dev lo root netem delay 1ms 2> /dev/null; then
+    delay_by=netem
+  else
+    ip netns del "${P}probe"
+    # Debian 12's kernel has netem as a module (sch_netem.ko); this VM's kernel has neither it
+    # nor module loading, but has NFQUEUE's iptables target.
+    echo "skipped: no way to delay packets here: plugtherm-delay-queue (LAN_DELAY_QUEUE='${LAN_DELAY_QUEUE:-}'; needs" \
+      "libnetfilter-queue-dev at build time) with iptables ($(command -v iptables || echo missing)), or, but for" \
+      "reorder, tc netem (not in this kernel, $(uname -r))"
+    exit 77
+  fi
 fi
 ip netns del "${P}probe"
 if [ "$FAULT" = loss ] || [ "$FAULT" = flap-trainer ]; then
@@ -52,7 +88,9 @@ HOSTS=(trainer house zone0 zone1)
 declare -A ADDR=([trainer]=10.77.$((DOMAIN % 250)).1 [house]=10.77.$((DOMAIN % 250)).2 [zone0]=10.77.$((DOMAIN % 250)).10
   [zone1]=10.77.$((DOMAIN % 250)).11)
 sim_pid= server_pid=
+queue_pids=()
 teardown() {
+  for pid in "${queue_pids[@]}"; do kill "$pid" 2> /dev/null || true; done
   [ -n "$sim_pid" ] && kill "$sim_pid" 2> /dev/null && wait "$sim_pid" 2> /dev/null || true
   [ -n "$server_pid" ] && kill "$server_pid" 2> /dev/null && wait "$server_pid" 2> /dev/null || true
   # Whatever still runs inside a namespace (the discovery server, a stray child) goes with it.
@@ -62,6 +100,7 @@ teardown() {
   done
 }
 trap teardown EXIT
+trap 'exit 143' TERM INT  # so that a run stopped by hand also leaves no namespace behind
 
 rm -rf "$OUT" && mkdir -p "$OUT/profiles"
 ip netns add "${P}lan"
@@ -89,9 +128,49 @@ if [ "$PROFILE" = discovery_client ]; then
   ip netns exec "${P}trainer" fastdds discovery -i 0 -l "${ADDR[trainer]}" -p 11811 > "$OUT/discovery-server.log" 2>&1 &
   server_pid=$!
 fi
-if [ "$FAULT" = delay ]; then  # on each host's way out: every path between two hosts gets it once
-  for h in "${HOSTS[@]}"; do ip netns exec "$P$h" tc qdisc add dev eth0 root netem delay "${DELAY_MS}ms"; done
+if [ "$delay_by" = queue ]; then
+  i=0
+  for h in "${HOSTS[@]}"; do
+    ip netns exec "$P$h" "$LAN_DELAY_QUEUE" --queue 0 --delay-ms "$DELAY_MS" --jitter-ms "$JITTER_MS" \
+      --seed $((${LAN_DELAY_SEED:-1} + i)) > "$OUT/delay-queue-$h.log" 2>&1 &
+    queue_pids+=($!)
+    i=$((i + 1))
+  done
+  for h in "${HOSTS[@]}"; do
+    for _ in $(seq 50); do grep -q '^ready' "$OUT/delay-queue-$h.log" || sleep 0.1; done
+    grep -q '^ready' "$OUT/delay-queue-$h.log" || { echo "the delay queue on $h did not start:"; cat "$OUT/delay-queue-$h.log"; exit 1; }
+  done
+  head -1 "$OUT/delay-queue-zone0.log"
 fi
+# On each host's way out, so that every path between two hosts is delayed once; then the proof.
+delay_on() {
+  for h in "${HOSTS[@]}"; do
+    if [ "$delay_by" = queue ]; then
+      ip netns exec "$P$h" iptables -A OUTPUT -o eth0 -j NFQUEUE --queue-num 0
+    else  # uniform in [DELAY_MS, DELAY_MS + JITTER_MS], as the queue draws
+      ip netns exec "$P$h" tc qdisc add dev eth0 root netem delay "$((DELAY_MS * 1000 + JITTER_MS * 500))us" "$((JITTER_MS * 500))us"
+    fi
+  done
+  # A SYN to the gateway's closed port 9 and the RST back cross both hosts' way out.
+  local rtts lo=$((2 * DELAY_MS)) hi=$((2 * (DELAY_MS + JITTER_MS) + 100))
+  rtts=$(ip netns exec "${P}zone0" bash -c 'for _ in 1 2 3 4 5; do
+      t=$EPOCHREALTIME; timeout 5 bash -c ": 2> /dev/null 3<> /dev/tcp/$0/9"; u=$EPOCHREALTIME
+      echo $(((${u/./} - ${t/./}) / 1000)); done' "${ADDR[trainer]}" | sort -n | tr '\n' ' ')
+  echo "round trip zone0 -> gateway: $rtts ms (${delay_by}; want $lo..$hi)"
+  for r in $rtts; do ((r >= lo && r <= hi)) || { echo "round trip $r ms outside $lo..$hi ms: the delay is not what was asked"; exit 1; }; done
+}
+delay_off() {
+  for h in "${HOSTS[@]}"; do
+    if [ "$delay_by" = queue ]; then
+      ip netns exec "$P$h" iptables -D OUTPUT -o eth0 -j NFQUEUE --queue-num 0
+    else
+      ip netns exec "$P$h" tc qdisc del dev eth0 root
+    fi
+  done
+}
+# The delayed partition's link is slow only around the cut (below): the days before and after it
+# would take minutes delayed, and tell nothing the delay fault does not.
+[ -n "$delay_by" ] && [ "$FAULT" != delay-partition ] && delay_on
 if [ "$FAULT" = loss ]; then
   for h in "${HOSTS[@]}"; do
     ip netns exec "$P$h" nft -f - << EOF
@@ -122,8 +201,16 @@ book_upto() {
 remote_answered() {
   q "$state/$1/book.sqlite" "SELECT state FROM resume_state" | awk '$1 == "agent.remote_answered" {n = $2} END {print n + 0}'
 }
+# A dead delay queue drops every packet, so the lockstep would wait until ctest's timeout.
+queues_alive() {
+  local i
+  for i in "${!queue_pids[@]}"; do
+    kill -0 "${queue_pids[i]}" 2> /dev/null || { echo "the delay queue on ${HOSTS[i]} died at step $(step_now)"; exit 1; }
+  done
+}
 wait_step() { # wait_step N: until zone0 answered step N (or the run ended)
   while kill -0 "$sim_pid" 2> /dev/null; do
+    queues_alive
     s=$(step_now)
     [ -n "$s" ] && ((s >= $1)) && return 0
     sleep 0.05
@@ -147,6 +234,7 @@ measure_resync() {
   echo "transitions the trainer's book lacks at the heal:$backlog"
   local book_s='' remote_s='' waited=0
   while kill -0 "$sim_pid" 2> /dev/null && { [ -z "$book_s" ] || [ -z "$remote_s" ]; }; do
+    queues_alive
     if [ -z "$book_s" ]; then
       ok=1
       for z in zone0 zone1; do (($(book_upto "$z" "${want[$z]}") == want[$z])) || ok=0; done
@@ -195,14 +283,22 @@ trainer_pid() { ip netns pids "${P}trainer" | while read -r p; do
 cut_growth=
 case $FAULT in
   none) ;;
-  partition)
-    wait_step "$FAULT_AT" || true
+  partition | delay-partition)
+    cut_at=$FAULT_AT
+    if [ "$FAULT" = delay-partition ]; then
+      wait_step $((3 * STEPS_PER_DAY - STEPS_PER_DAY / 4)) || true
+      delay_on
+      d=$(step_now)
+      echo "delayed from step $d"
+      cut_at=$((d + 6 > 3 * STEPS_PER_DAY + 12 ? d + 6 : 3 * STEPS_PER_DAY + 12))
+    fi
+    wait_step "$cut_at" || true
     ip -n "${P}trainer" link set eth0 down
-    t=$(now)
-    echo "gateway cut off at step $(step_now)"
+    t=$(now) cut_step=$(step_now)
+    echo "gateway cut off at step $cut_step"
     sleep 0.3  # what was already in the trainer's socket buffers
     before=$(book_n "$state/trainer/book.sqlite" zone0)
-    wait_step $((FAULT_AT + STEPS_PER_DAY)) || true
+    wait_step $((cut_step + STEPS_PER_DAY)) || true
     while kill -0 "$sim_pid" 2> /dev/null && awk -v e="$(elapsed "$t")" -v m="$CUT_MIN_S" 'BEGIN { exit !(e < m) }'; do
       sleep 0.1
     done
@@ -211,6 +307,10 @@ case $FAULT in
     ip -n "${P}trainer" route add 224.0.0.0/4 dev eth0 2> /dev/null || true
     echo "gateway back at step $(step_now) after $(elapsed "$t") s; the trainer's book grew by $cut_growth meanwhile"
     measure_resync "$(now)" partition
+    if [ "$FAULT" = delay-partition ]; then
+      delay_off
+      echo "delay off at step $(step_now)"
+    fi
     ;;
   flap | flap-trainer)
     n=0
@@ -252,7 +352,8 @@ case $FAULT in
     echo "trainer killed ($FAULT) at step $(step_now)"
     measure_resync "$(now)" "$FAULT"
     ;;
-  loss | delay) ;;
+  loss) ;;
+  delay | jitter | reorder) wait_step $((DAYS * STEPS_PER_DAY)) || true ;;
   *) echo "netns_lan: unknown FAULT $FAULT"; exit 2 ;;
 esac
 
@@ -292,7 +393,7 @@ for z in zone0 zone1; do
     echo "zone1 never trained locally: the flaps did not cut it off from the trainer"
     status=1
   fi
-  if [ "$FAULT" = partition ] && ((fallbacks == 0)); then
+  if [[ $FAULT = *partition ]] && ((fallbacks == 0)); then
     echo "$z never trained locally: no retrain fell inside the cut"
     status=1
   fi
@@ -305,10 +406,26 @@ fi
 while read -r label book remote; do
   [ "$book" != none ] && [ "$remote" != none ] || { echo "$label: did not resynchronise before the run ended"; status=1; }
 done < "$OUT/resync.txt"
-if [ "$FAULT" = delay ]; then
-  echo "netem on the hosts' eth0: $(ip netns exec "${P}zone0" tc qdisc show dev eth0 | head -1)"
+if [ "$delay_by" = queue ]; then
+  released=0 overtaken=0
+  for i in "${!HOSTS[@]}"; do
+    h=${HOSTS[i]}
+    # The kernel's own count: packets dropped because the queue or its socket was full.
+    read -r full sock < <(ip netns exec "$P$h" awk '$1 == 0 {print $6, $7}' /proc/net/netfilter/nfnetlink_queue) || true
+    # It exits 0 only when told to; a queue that died during the run reports its status here.
+    kill "${queue_pids[i]}" 2> /dev/null || true
+    wait "${queue_pids[i]}" || { echo "the delay queue on $h died during the run ($?)"; status=1; }
+    line=$(grep '^plugtherm-delay-queue: released' "$OUT/delay-queue-$h.log" || true)
+    read -r r o < <(awk '{print $3, $5}' <<< "$line")
+    echo "$h: ${line#plugtherm-delay-queue: }; the kernel dropped ${full:-?} (queue full), ${sock:-?} (socket full)"
+    ((${r:-0} > 0)) || { echo "the delay queue on $h released nothing: the run's packets did not pass it"; status=1; }
+    released=$((released + ${r:-0})) overtaken=$((overtaken + ${o:-0}))
+  done
+  queue_pids=()
+  echo "delay queues: $released packets held ${DELAY_MS} ms + [0, ${JITTER_MS}] ms, $overtaken overtaken"
+  if [ "$FAULT" = reorder ] && ((overtaken == 0)); then echo "no packet was overtaken: nothing reordered"; status=1; fi
 fi
-case $FAULT in none | loss | delay) ;; *) [ -s "$OUT/resync.txt" ] || { echo "no resynchronisation was measured"; status=1; } ;; esac
+case $FAULT in none | loss | delay | jitter | reorder) ;; *) [ -s "$OUT/resync.txt" ] || { echo "no resynchronisation was measured"; status=1; } ;; esac
 echo "netns LAN ($PROFILE, fault $FAULT): wall ${wall} s, misses $misses, restarts $restarts, status $status"
 [ $status -eq 0 ] || tail -n 5 "$state"/*.log
 exit $status
