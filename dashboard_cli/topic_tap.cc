@@ -1,6 +1,7 @@
 #include "dashboard_cli/topic_tap.h"
 
 #include <fmt/format.h>
+#include <map>
 
 #include "core/dds/topics.h"
 #include "dashboard_cli/message_json.h"
@@ -9,17 +10,27 @@ namespace plugtherm::dash {
 namespace {
 
 template <typename T>
-Result<PollFunction> OpenAs(dds::Node& node, const std::string& zone) {
-  auto reader = zone.empty() ? node.MakeReader<T>() : node.MakeZoneReader<T>(zone);
+Result<TapFunctions> OpenAs(dds::Node& node, const std::string& zone, bool watch) {
+  auto reader = watch ? node.MakeWatchReader<T>() : zone.empty() ? node.MakeReader<T>() : node.MakeZoneReader<T>(zone);
   if (!reader.ok()) return reader.status();
   auto r = std::make_shared<dds::Reader<T>>(*reader);
-  return PollFunction([r](std::chrono::milliseconds timeout) {
+  auto writers = std::make_shared<std::map<std::string, std::string>>();  // zone -> its latest sample's writer
+  PollFunction poll = [r, writers](std::chrono::milliseconds timeout) {
     std::vector<nlohmann::json> out;
     r->Wait(timeout);
     T sample;
-    while (r->Take(sample)) out.push_back(ToJson(sample));
+    std::string writer;
+    while (r->Take(sample, writer)) {
+      (*writers)[sample.zone_id()] = writer;
+      out.push_back(ToJson(sample));
+    }
     return out;
-  });
+  };
+  AliveFunction alive = [r, writers](const std::string& z) {
+    auto it = writers->find(z);
+    return it != writers->end() && r->WriterAlive(it->second);
+  };
+  return TapFunctions{std::move(poll), std::move(alive)};
 }
 
 }  // namespace
@@ -46,14 +57,14 @@ Result<TopicInfo> FindTopic(const std::string& name) {
   return Status::InvalidArgument(fmt::format("unknown topic '{}' (one of: {})", name, names));
 }
 
-Result<std::unique_ptr<TopicTap>> TopicTap::Open(dds::Node& node, const TopicInfo& t, const std::string& zone) {
-  auto poll = t.open(node, zone);
-  if (!poll.ok()) return poll.status();
+Result<std::unique_ptr<TopicTap>> TopicTap::Open(dds::Node& node, const TopicInfo& t, const std::string& zone, bool watch) {
+  auto fns = t.open(node, zone, watch);
+  if (!fns.ok()) return fns.status();
   std::unique_ptr<TopicTap> tap(new TopicTap());
-  tap->poll_ = std::move(poll).value();
+  tap->fns_ = std::move(fns).value();
   return tap;
 }
 
-std::vector<nlohmann::json> TopicTap::Poll(std::chrono::milliseconds timeout) { return poll_(timeout); }
+std::vector<nlohmann::json> TopicTap::Poll(std::chrono::milliseconds timeout) { return fns_.poll(timeout); }
 
 }  // namespace plugtherm::dash

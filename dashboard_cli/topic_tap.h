@@ -15,6 +15,12 @@
 namespace plugtherm::dash {
 
 using PollFunction = std::function<std::vector<nlohmann::json>(std::chrono::milliseconds)>;
+// Whether the writer of a zone's latest sample is alive (dds::Reader::WriterAlive).
+using AliveFunction = std::function<bool(const std::string& zone)>;
+struct TapFunctions {
+  PollFunction poll;
+  AliveFunction alive;
+};
 
 // One row of dds::TopicTraits, and how to read its samples as JSON.
 struct TopicInfo {
@@ -22,7 +28,8 @@ struct TopicInfo {
   std::string dds_topic;  // plugtherm/...
   std::string type;       // IDL type
   dds::QosPreset qos;
-  Result<PollFunction> (*open)(dds::Node& node, const std::string& zone);
+  // `watch`: a reader that watches its writers' liveliness (dds::Node::MakeWatchReader), every zone.
+  Result<TapFunctions> (*open)(dds::Node& node, const std::string& zone, bool watch);
 };
 
 const std::vector<TopicInfo>& Topics();
@@ -31,12 +38,18 @@ Result<TopicInfo> FindTopic(const std::string& name);
 
 class TopicTap {
  public:
-  static Result<std::unique_ptr<TopicTap>> Open(dds::Node& node, const TopicInfo& topic, const std::string& zone);
+  static Result<std::unique_ptr<TopicTap>> Open(dds::Node& node, const TopicInfo& topic, const std::string& zone,
+                                                bool watch = false);
   // Waits up to `timeout` for samples; returns those that arrived, in order.
   std::vector<nlohmann::json> Poll(std::chrono::milliseconds timeout);
+  // Whether the process that wrote `zone`'s latest sample still asserts its liveliness: false
+  // within its discovery lease of it being killed, frozen or cut off (dds::LinkTiming), and
+  // before any sample.
+  // A tap opened without `watch` always says false.
+  bool ZoneWriterAlive(const std::string& zone) const { return fns_.alive(zone); }
 
  private:
-  PollFunction poll_;
+  TapFunctions fns_;
 };
 
 }  // namespace plugtherm::dash

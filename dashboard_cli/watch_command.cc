@@ -1,4 +1,5 @@
-// `plugtherm-dash watch [--stale S] [--timeout S]`: a live full-screen table, one row per zone.
+// `plugtherm-dash watch [--stale S] [--timeout S]`: a live full-screen table, one row per zone;
+// "gone" (and the row marked stale) once the zone's agent stops asserting its DDS liveliness.
 // q quits; a resize redraws; without a terminal (piped) it prints plain lines every second.
 #include <chrono>
 #include <cmath>
@@ -49,21 +50,22 @@ std::string Hhmm(int64_t seconds) {
   return fmt::format("{:02}-{:02} {:02}:{:02}", c.month, c.day, c.hour, c.minute);
 }
 
-const char* kHeader = "zone             air C   RH %    PMV  set C  source       eps  model   age h  last retrain  |TD| day  trainer  seen s";
+const char* kHeader =
+    "zone             air C   RH %    PMV  set C  source       eps  model   age h  last retrain  |TD| day  trainer  seen s  agent";
 
-std::string Line(const std::string& zone, const Row& r) {
+std::string Line(const std::string& zone, const Row& r, bool alive) {
   const auto& s = r.status;
   const int64_t age = s["last_retrain_time_s"].get<int64_t>() > 0 ? s["time_s"].get<int64_t>() - s["last_retrain_time_s"].get<int64_t>() : -1;
-  return fmt::format("{:<15} {:>6} {:>6} {:>6} {:>6}  {:<11} {:>5} {:>6} {:>7} {:>13} {:>9}  {:>7} {:>7.1f}", zone,
+  return fmt::format("{:<15} {:>6} {:>6} {:>6} {:>6}  {:<11} {:>5} {:>6} {:>7} {:>13} {:>9}  {:>7} {:>7.1f}  {}", zone,
                      Fmt(s["indoor_c"], "{:.1f}"), Fmt(s["indoor_rh_pct"], "{:.0f}"), Fmt(s["pmv"], "{:+.2f}"),
                      Fmt(s["setpoint_c"], "{:.1f}"), s["source"].get<std::string>(), Fmt(s["epsilon"], "{:.2f}"),
                      s["model_version"].dump(), age >= 0 ? fmt::format("{:.1f}", static_cast<double>(age) / 3600.0) : "-",
                      Hhmm(s["last_retrain_time_s"].get<int64_t>()), r.td_n ? fmt::format("{:.3f}", r.td_abs_sum / static_cast<double>(r.td_n)) : "-",
                      s["trainer_reachable"].get<bool>() ? "yes" : "no",
-                     std::chrono::duration<double>(Clock::now() - r.heard).count());
+                     std::chrono::duration<double>(Clock::now() - r.heard).count(), alive ? "alive" : "gone");
 }
 
-void Draw(const std::map<std::string, Row>& rows, const WatchArgs& a, int domain) {
+void Draw(const std::map<std::string, Row>& rows, const TopicTap& tap, const WatchArgs& a, int domain) {
   erase();
   mvprintw(0, 0, "plugtherm-dash watch  domain %d  %zu zones  (q quits)", domain, rows.size());
   attron(A_UNDERLINE);
@@ -71,11 +73,12 @@ void Draw(const std::map<std::string, Row>& rows, const WatchArgs& a, int domain
   attroff(A_UNDERLINE);
   int y = 3;
   for (const auto& [zone, r] : rows) {
-    const bool stale = std::chrono::duration<double>(Clock::now() - r.heard).count() > a.stale_s;
+    const bool alive = tap.ZoneWriterAlive(zone);
+    const bool stale = !alive || std::chrono::duration<double>(Clock::now() - r.heard).count() > a.stale_s;
     const bool alert = r.status["failsafe_active"].get<bool>() || r.status["holding"].get<bool>();
     const int attr = stale ? (A_REVERSE | COLOR_PAIR(2)) : alert ? (A_BOLD | COLOR_PAIR(1)) : A_NORMAL;
     attron(attr);
-    mvprintw(y++, 0, "%s", Line(zone, r).c_str());
+    mvprintw(y++, 0, "%s", Line(zone, r, alive).c_str());
     attroff(attr);
   }
   refresh();
@@ -84,7 +87,7 @@ void Draw(const std::map<std::string, Row>& rows, const WatchArgs& a, int domain
 int RunWatch(const CommonOptions& common, const WatchArgs& a) {
   auto node = OpenNode(common);
   if (!node.ok()) return Fail(node.status());
-  auto tap = TopicTap::Open(**node, *FindTopic("agent_status"), "");
+  auto tap = TopicTap::Open(**node, *FindTopic("agent_status"), "", true);
   if (!tap.ok()) return Fail(tap.status());
   std::map<std::string, Row> rows;
   const bool tty = isatty(STDOUT_FILENO) && isatty(STDIN_FILENO);
@@ -107,11 +110,11 @@ int RunWatch(const CommonOptions& common, const WatchArgs& a) {
     if (tty) {
       const int key = getch();
       if (key == 'q' || key == 'Q') break;
-      Draw(rows, a, common.domain_id);  // KEY_RESIZE lands here too: the next draw uses the new size
+      Draw(rows, **tap, a, common.domain_id);  // KEY_RESIZE lands here too: the next draw uses the new size
     } else if (Clock::now() - last_print > std::chrono::seconds(1)) {
       last_print = Clock::now();
       fmt::print("{}\n", kHeader);
-      for (const auto& [zone, r] : rows) fmt::print("{}\n", Line(zone, r));
+      for (const auto& [zone, r] : rows) fmt::print("{}\n", Line(zone, r, (*tap)->ZoneWriterAlive(zone)));
       std::fflush(stdout);
     }
   }

@@ -16,6 +16,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <mutex>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -33,9 +34,35 @@ namespace detail {
 struct WriterEntity {
   fdds::DataWriter* writer;
 };
+std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& guid) {
+  std::ostringstream text;
+  text << guid;
+  return text.str();
+}
+
+// The writers whose liveliness a reader has seen asserted and not lost, by GUID.
+class AliveWriters final : public fdds::DataReaderListener {
+ public:
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) override {
+    const std::string guid = GuidText(eprosima::fastrtps::rtps::iHandle2GUID(s.last_publication_handle));
+    std::lock_guard<std::mutex> lock(mu_);
+    if (s.alive_count_change > 0) alive_.insert(guid);
+    if (s.alive_count_change < 0 || s.not_alive_count_change > 0) alive_.erase(guid);
+  }
+  bool Alive(const std::string& guid) const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return alive_.count(guid) > 0;
+  }
+
+ private:
+  mutable std::mutex mu_;
+  std::set<std::string> alive_;
+};
+
 struct ReaderEntity {
   fdds::DataReader* reader;
   const WriterScopes* scopes;  // null with security off
+  std::unique_ptr<AliveWriters> alive;  // outlives the reader: ~Node::Impl deletes readers first
 };
 
 Result<std::string> RegisterType(fdds::DomainParticipant* participant, fdds::TopicDataType* type) {
@@ -93,12 +120,16 @@ fdds::DomainParticipantQos LoopbackQos(const std::string& name) {
 }
 
 // The participant's QoS: from the XML profile when one is named, else the loopback default.
+// The XML profile the node's participant comes from: the option's, else the environment's; empty
+// for the loopback default.
+std::string ProfileOf(const NodeOptions& options) {
+  if (!options.profile_file.empty()) return options.profile_file;
+  const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  return env != nullptr ? env : "";
+}
+
 Result<fdds::DomainParticipantQos> ParticipantQos(const NodeOptions& options) {
-  std::string profile = options.profile_file;
-  if (profile.empty()) {
-    const char* env = std::getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
-    if (env != nullptr) profile = env;
-  }
+  const std::string profile = ProfileOf(options);
   if (profile.empty()) return LoopbackQos(options.name);
   // A profile only takes effect through the factory's default participant QoS, and Fast DDS 2.9
   // rebuilds that from the loaded files' is_default_profile participant only on a reset after
@@ -130,6 +161,7 @@ struct Node::Impl {
   std::vector<fdds::ContentFilteredTopic*> filters;
   std::vector<std::unique_ptr<detail::WriterEntity>> writers;
   std::vector<std::unique_ptr<detail::ReaderEntity>> readers;
+  LinkTiming timing = kLoopbackTiming;
   // Security on only: the participant's listener (~Impl deletes the participant first).
   std::unique_ptr<WriterScopes> scopes;
 
@@ -139,7 +171,7 @@ struct Node::Impl {
   // Takes `type`. A reader with a zone_id reads that zone only, else every zone.
   Result<detail::WriterEntity*> NewWriter(const std::string& topic, fdds::TopicDataType* type, QosPreset preset);
   Result<detail::ReaderEntity*> NewReader(const std::string& topic, fdds::TopicDataType* type, QosPreset preset,
-                                          const std::string* zone_id);
+                                          const std::string* zone_id, bool watch = false);
 };
 
 Node::Node(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -153,6 +185,7 @@ Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
   auto impl = std::make_unique<Impl>();
+  impl->timing = ProfileOf(options).empty() ? kLoopbackTiming : kLanTiming;
   if (!options.security_dir.empty()) {
     Status s = ApplySecurity(options.security_dir, options.identity, options.write_partitions, qos, publisher_qos, subscriber_qos);
     if (!s.ok()) return s;
@@ -208,14 +241,14 @@ Result<fdds::Topic*> Node::Impl::TopicFor(const std::string& name, fdds::TopicDa
 Result<detail::WriterEntity*> Node::Impl::NewWriter(const std::string& topic, fdds::TopicDataType* type, QosPreset preset) {
   auto t = TopicFor(topic, type);
   if (!t.ok()) return t.status();
-  fdds::DataWriter* w = publisher->create_datawriter(*t, WriterQos(preset));
+  fdds::DataWriter* w = publisher->create_datawriter(*t, WriterQos(preset, timing));
   if (w == nullptr) return Status::Internal("dds: cannot create a writer on " + topic);
   writers.push_back(std::make_unique<detail::WriterEntity>(detail::WriterEntity{w}));
   return writers.back().get();
 }
 
 Result<detail::ReaderEntity*> Node::Impl::NewReader(const std::string& topic, fdds::TopicDataType* type, QosPreset preset,
-                                                    const std::string* zone_id) {
+                                                    const std::string* zone_id, bool watch) {
   auto t = TopicFor(topic, type);
   if (!t.ok()) return t.status();
   fdds::TopicDescription* description = *t;
@@ -224,9 +257,11 @@ Result<detail::ReaderEntity*> Node::Impl::NewReader(const std::string& topic, fd
     if (!f.ok()) return f.status();
     description = *f;
   }
-  fdds::DataReader* r = subscriber->create_datareader(description, ReaderQos(preset));
+  auto alive = std::make_unique<detail::AliveWriters>();
+  fdds::DataReader* r = subscriber->create_datareader(description, ReaderQos(preset, watch), alive.get(),
+                                                      fdds::StatusMask::liveliness_changed());
   if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + description->get_name());
-  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r, scopes.get()}));
+  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r, scopes.get(), std::move(alive)}));
   return readers.back().get();
 }
 
@@ -240,6 +275,13 @@ Result<Writer<T>> Node::MakeWriter() {
 template <typename T>
 Result<Reader<T>> Node::MakeReader() {
   auto r = impl_->NewReader(std::string(TopicTraits<T>::kName), NewTypeSupport<T>(), TopicTraits<T>::kQos, nullptr);
+  if (!r.ok()) return r.status();
+  return Reader<T>(*r);
+}
+
+template <typename T>
+Result<Reader<T>> Node::MakeWatchReader() {
+  auto r = impl_->NewReader(std::string(TopicTraits<T>::kName), NewTypeSupport<T>(), TopicTraits<T>::kQos, nullptr, true);
   if (!r.ok()) return r.status();
   return Reader<T>(*r);
 }
@@ -287,9 +329,7 @@ bool Reader<T>::Take(T& out, std::string& writer) {
   while (entity_->reader->take_next_sample(&out, &info) == ReturnCode_t::RETCODE_OK) {
     if (!info.valid_data) continue;
     if (scopes != nullptr && !scopes->Allows(info.sample_identity.writer_guid(), out.zone_id())) continue;
-    std::ostringstream guid;
-    guid << info.sample_identity.writer_guid();
-    writer = guid.str();
+    writer = detail::GuidText(info.sample_identity.writer_guid());
     return true;
   }
   return false;
@@ -299,6 +339,11 @@ template <typename T>
 bool Reader<T>::Wait(std::chrono::milliseconds timeout) {
   return entity_->reader->wait_for_unread_message(
       eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) / 1000.0));
+}
+
+template <typename T>
+bool Reader<T>::WriterAlive(const std::string& writer) const {
+  return entity_->alive->Alive(writer);
 }
 
 template <typename T>
@@ -314,6 +359,7 @@ int Reader<T>::MatchedWriters() const {
   template class Reader<msg::M>;                                           \
   template Result<Writer<msg::M>> Node::MakeWriter<msg::M>();              \
   template Result<Reader<msg::M>> Node::MakeReader<msg::M>();              \
+  template Result<Reader<msg::M>> Node::MakeWatchReader<msg::M>();         \
   template Result<Reader<msg::M>> Node::MakeZoneReader<msg::M>(const std::string&)
 PLUGTHERM_DDS_MESSAGE(ZoneState);
 PLUGTHERM_DDS_MESSAGE(Setpoint);

@@ -64,6 +64,10 @@ class Reader {
   // Blocks until a sample is unread or the timeout passes.
   bool Wait(std::chrono::milliseconds timeout);
   int MatchedWriters() const;
+  // Whether the writer `writer` (a GUID from Take) is matched and alive: false once its process
+  // has stopped announcing itself for its discovery lease (killed, frozen or cut off; LinkTiming).
+  // Only a reader from Node::MakeWatchReader watches; any other's answer is false.
+  bool WriterAlive(const std::string& writer) const;
 
  private:
   friend class Node;
@@ -87,6 +91,11 @@ class Node {
   // topic, filtered at the writers), so N agents on one domain do not each receive N zones.
   template <typename T>
   Result<Reader<T>> MakeZoneReader(const std::string& zone_id);
+  // A reader that also watches its writers' liveliness (Reader::WriterAlive; a plain reader's
+  // says false). It requests a finite lease, so it matches only writers that offer one: every
+  // plugtherm writer does (LinkTiming), another vendor's default writer does not.
+  template <typename T>
+  Result<Reader<T>> MakeWatchReader();
 
  private:
   struct Impl;

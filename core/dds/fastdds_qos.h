@@ -9,7 +9,9 @@
 
 namespace plugtherm::dds {
 
-eprosima::fastdds::dds::DataWriterQos WriterQos(QosPreset p);
-eprosima::fastdds::dds::DataReaderQos ReaderQos(QosPreset p);
+eprosima::fastdds::dds::DataWriterQos WriterQos(QosPreset p, const LinkTiming& timing);
+// `watch`: request the longest LinkTiming lease, so the reader is told when a writer's process
+// stops asserting its liveliness (Fast DDS tracks liveliness only for a finite requested lease).
+eprosima::fastdds::dds::DataReaderQos ReaderQos(QosPreset p, bool watch = false);
 
 }  // namespace plugtherm::dds

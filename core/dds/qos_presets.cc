@@ -35,19 +35,29 @@ const char* ToString(QosPreset p) {
   return "unknown";
 }
 
-fdds::DataWriterQos WriterQos(QosPreset p) {
+fdds::DataWriterQos WriterQos(QosPreset p, const LinkTiming& timing) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
   Apply(p, q);
+  auto ms = [](int v) { return eprosima::fastrtps::Duration_t(v / 1000, static_cast<uint32_t>(v % 1000) * 1000000u); };
   // A sample lost in a burst (64 zones answering one step) is repaired after the next
-  // heartbeat: 3 s by default, 100 ms here, so a lockstep run does not stall on one lost packet.
-  q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 100000000);
+  // heartbeat: 3 s by Fast DDS's default, far less here, so a lockstep run does not stall on one
+  // lost packet.
+  q.reliable_writer_qos().times.heartbeatPeriod = ms(timing.heartbeat_ms);
   q.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 1000000);
+  q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+  q.liveliness().lease_duration = ms(timing.liveliness_lease_ms);
+  q.liveliness().announcement_period = ms(timing.liveliness_lease_ms / 3);
   return q;
 }
 
-fdds::DataReaderQos ReaderQos(QosPreset p) {
+fdds::DataReaderQos ReaderQos(QosPreset p, bool watch) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
   Apply(p, q);
+  if (watch) {
+    // Compatible with every writer's offered lease (at most the LAN's); a dead writer shows within it.
+    q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(kLanTiming.liveliness_lease_ms / 1000, 0);
+  }
   return q;
 }
 

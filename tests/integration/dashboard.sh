@@ -7,7 +7,7 @@ set -euo pipefail
 SIM=$1 DASH=$2 DATA=$3 OUT=$4 DOMAIN=$5
 rm -rf "$OUT" && mkdir -p "$OUT"
 "$SIM" run --building "$DATA/buildings/athens_office.toml" --weather "$DATA/weather/GRC_Athens.167160_IWEC.epw" \
-  --season summer --controller nfq --zones 3 --days 60 --json "$OUT/run.json" \
+  --season summer --controller nfq --zones 3 --days 92 --json "$OUT/run.json" \
   --distributed --domain "$DOMAIN" --state-dir "$OUT/state" 2> "$OUT/sim.log" &
 sim=$!
 session="plugtherm-dash-$DOMAIN"
@@ -47,6 +47,22 @@ tmux has-session -t "$session" 2>/dev/null && fail "watch did not quit on q"
 # Given time for discovery on a busy machine (it has taken over 2.5 s under ctest -j2).
 "$DASH" --domain "$DOMAIN" watch --timeout 8 > "$OUT/watch_plain.txt"
 grep -q "^zone0 " "$OUT/watch_plain.txt" || fail "piped watch printed no rows"
+
+# watch tells a frozen agent: zone1's row says gone within the loopback discovery lease (20 s)
+# of a SIGSTOP, zone0's stays alive, and zone1 is alive again after SIGCONT.
+agent1=$(pgrep -f -- "plugtherm-edge --zone zone1 --domain $DOMAIN ")
+[ -n "$agent1" ] || fail "no zone1 agent to freeze"
+"$DASH" --domain "$DOMAIN" watch --timeout 45 > "$OUT/watch_frozen.txt" &
+watcher=$!
+sleep 6
+kill -STOP "$agent1"
+sleep 28
+kill -CONT "$agent1"
+wait "$watcher"
+grep -q "^zone1 .* alive$" "$OUT/watch_frozen.txt" || fail "watch never showed zone1's agent alive"
+grep -q "^zone1 .* gone$" "$OUT/watch_frozen.txt" || fail "watch did not show zone1's frozen agent gone"
+grep "^zone1 " "$OUT/watch_frozen.txt" | tail -1 | grep -q " alive$" || fail "zone1's agent not alive again after SIGCONT"
+grep -q "^zone0 .* gone$" "$OUT/watch_frozen.txt" && fail "zone0's running agent was shown gone"
 
 # book: a gap made on purpose is reported.
 sqlite3 "$OUT/state/zone0/book.sqlite" ".backup $OUT/gappy.sqlite"  # a WAL book: copy through SQLite
