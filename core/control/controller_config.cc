@@ -73,6 +73,9 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.anticipate_margin = 0.05;
   c.network_decides = false;
   c.learn_preference = true;
+  // Rooms warm when people arrive, as owners of Nest or ecobee expect (README "A real home's
+  // control problem": measured against the baselines with the same start time).
+  c.precondition_hours = 2;
   return c;
 }
 

@@ -40,7 +40,8 @@ struct ControllerConfig {
   bool IsOccupiedHour(int hour) const { return hour >= occupied_from_hour && hour < occupied_until_hour; }
   // The heat pump may run in the precondition_hours before occupancy begins, so the rooms are
   // warm (or cool) when people arrive, as Nest's Early-On and ecobee's Smart Recovery do. Comfort
-  // is scored in occupied hours only; the energy of every hour counts. 0: off until occupancy.
+  // is scored in occupied hours only; the energy of every hour counts. 0: off until occupancy (the
+  // paper's, nfq-paper and Table 1); 2 in nfq's preset and those derived from it.
   int precondition_hours = 0;
   bool IsWarmUpHour(int hour) const {
     if (IsOccupiedHour(hour)) return false;

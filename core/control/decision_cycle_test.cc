@@ -146,6 +146,9 @@ TEST(DecisionCycle, WarmsUpBeforeOccupancyToWhereTheLastMorningSettled) {
   }
   EXPECT_EQ(f.cycle->transitions().size(), learnt) << "a warm-up step was learnt from";
   ControllerConfig off = PresetConfig(ControllerVariant::kPmvRule);
+  EXPECT_EQ(off.precondition_hours, 2) << "the product's default";
+  off.precondition_hours = 0;
+  EXPECT_EQ(PresetConfig(ControllerVariant::kNfqPaper).precondition_hours, 0) << "the paper's";
   Fixture g(off);
   g.clock.Set(FromCivil(2021, 1, 5, 5, 30));
   EXPECT_FALSE(g.cycle->Step(cold).hvac_on) << "without precondition_hours the rooms stay off until occupancy";

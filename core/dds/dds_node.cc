@@ -65,11 +65,17 @@ struct ReaderEntity {
   std::unique_ptr<AliveWriters> alive;  // outlives the reader: ~Node::Impl deletes readers first
 };
 
-Result<std::string> RegisterType(fdds::DomainParticipant* participant, fdds::TopicDataType* type) {
-  // Content filters read fields through the types' TypeObjects, on the reader's side and on the
-  // writers' (which filter before sending), so every process registers them.
+// Content filters read fields through the types' TypeObjects, on the reader's side and on the
+// writers' (which filter before sending), so every process registers them, once, before its first
+// participant exists: Fast DDS 2.9's discovery threads build dynamic types from the TypeObjects
+// peers announce in the same TypeObjectFactory, and filling it while they read crashed the
+// trainer at start (SIGSEGV in DynamicType::get_all_members, 1 run in about 20).
+void RegisterTypeObjects() {
   static std::once_flag type_objects;
   std::call_once(type_objects, [] { registerplugthermTypes(); });
+}
+
+Result<std::string> RegisterType(fdds::DomainParticipant* participant, fdds::TopicDataType* type) {
   fdds::TypeSupport support(type);
   // Other vendors: Fast DDS 2.9 announces TYPE_INFORMATION (pid 0x75) in a form XTypes 1.3 does
   // not define, and Cyclone DDS 0.10 drops every endpoint that carries it (cyclonedds issue 1583),
@@ -184,6 +190,7 @@ Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
   fdds::DomainParticipantQos qos = *profile_qos;
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+  detail::RegisterTypeObjects();
   auto impl = std::make_unique<Impl>();
   impl->timing = ProfileOf(options).empty() ? kLoopbackTiming : kLanTiming;
   if (!options.security_dir.empty()) {

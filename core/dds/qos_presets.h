@@ -16,8 +16,9 @@ enum class QosPreset {
 const char* ToString(QosPreset p);
 
 // How soon a reliable writer repairs a lost sample (its heartbeat) and the lease its automatic
-// liveliness offers. Fast on one machine; gentler on a real LAN, whose Pis on Wi-Fi pay for every
-// heartbeat in radio time. Measured with Fast DDS 2.9: a writer whose process is frozen or killed
+// liveliness offers, per kind of link. The LAN's heartbeat stays at 100 ms until it is measured on
+// a Pi on Wi-Fi: 250 ms made lan.lan.delay-partition-beyond-lease miss its resync once. Measured
+// with Fast DDS 2.9: a writer whose process is frozen or killed
 // is reported not alive when its participant's discovery lease ends (20 s on loopback, the
 // profile's leaseDuration on a LAN), not sooner at the writer's own lease.
 struct LinkTiming {
@@ -25,6 +26,6 @@ struct LinkTiming {
   int liveliness_lease_ms;
 };
 inline constexpr LinkTiming kLoopbackTiming{100, 3000};  // the built-in loopback participant
-inline constexpr LinkTiming kLanTiming{250, 10000};      // a participant from an XML profile (deploy/dds)
+inline constexpr LinkTiming kLanTiming{100, 10000};      // a participant from an XML profile (deploy/dds)
 
 }  // namespace plugtherm::dds

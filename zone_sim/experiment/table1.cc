@@ -44,6 +44,7 @@ RunOptions SeasonOptions(const Table1Options& o, const Table1Run& j) {
   ro.config = v == control::ControllerVariant::kNfqPaper ? o.paper
               : control::IsDerivedFromNfq(v)            ? control::DeriveFromNfq(v, o.nfq)
                                                         : o.nfq;
+  ro.config.precondition_hours = 0;  // the paper's protocol: every controller off until 06:00
   ro.config.tradeoff = j.tradeoff();
   ro.config.seed = o.seed;
   ro.record_trajectory = true;
