@@ -204,6 +204,9 @@ endforeach()
 # Short enough for ctest: zone1 down 12 s (beyond the 10 s lease) every 15 s; one day at 30 % loss.
 # A wiped book takes the trainer about 7 s to refill, so that run goes on to a retrain after it.
 set_tests_properties(lan.lan.trainer-wipe PROPERTIES ENVIRONMENT "LAN_DAYS=9")
+# The day-long cut begins where the run has got to (noon of day 3 or a little after) and may heal
+# just before day 5's first retrain: a seventh day gives the resynchronised agents one more.
+set_tests_properties(lan.lan.partition lan.discovery_client.partition PROPERTIES ENVIRONMENT "LAN_DAYS=7")
 set_tests_properties(lan.lan.flap PROPERTIES ENVIRONMENT "LAN_DAYS=10;FLAP_PERIOD=15;FLAP_DOWN=12")
 set_tests_properties(lan.lan.flap-trainer PROPERTIES ENVIRONMENT "LAN_DAYS=30;FLAP_PERIOD=15;FLAP_DOWN=12")
 set_tests_properties(lan.lan.loss PROPERTIES ENVIRONMENT "LAN_DAYS=1")

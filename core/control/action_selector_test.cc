@@ -96,6 +96,10 @@ TEST(ActionSelector, TheRuleAloneNeverAsksTheNetwork) {
   EXPECT_EQ(s.action, Action::kIncrease);
 }
 
+// The Cyclone DDS probe (C, tests/interop/cyclone_probe.c) checks received sources against its
+// own copy of the last one.
+static_assert(static_cast<int>(kLastSetpointSource) == 12, "update LAST_SETPOINT_SOURCE in tests/interop/cyclone_probe.c");
+
 TEST(ActionSelector, EverySourceHasAName) {
   for (int v = 0; v <= static_cast<int>(kLastSetpointSource); ++v)
     EXPECT_STRNE(ToString(static_cast<SetpointSource>(v)), "unknown") << v;

@@ -30,7 +30,7 @@
 #include "plugtherm.h"
 
 /* control::kLastSetpointSource (core/control/setpoint_source.h): a C probe cannot include it. */
-#define LAST_SETPOINT_SOURCE 11
+#define LAST_SETPOINT_SOURCE 12
 #define SOURCE_RULE 7 /* control::SetpointSource::kRule: a transition's source must be a learning move */
 
 #define MAX_STEPS 512
