@@ -237,8 +237,9 @@ else()
 endif()
 # Each lockstep step waits for a round trip, so a day takes about a minute at 200 ms a path. The
 # delayed partition (100 ms, only around the cut) cuts the gateway off for a simulated day and at
-# least 25 s, beyond lan.xml's lease, and needs the Tuesday retrain after the heal.
-foreach(lan_case "lan delay 208 1" "lan jitter 208 1" "lan reorder 208 1" "lan delay-partition 208 5")
+# least 25 s, beyond lan.xml's lease; it heals on Tuesday, around that morning's retrain, so a sixth
+# day gives the agents Wednesday's to show that remote retrains are back.
+foreach(lan_case "lan delay 208 1" "lan jitter 208 1" "lan reorder 208 1" "lan delay-partition 208 6")
   string(REPLACE " " ";" lan_args "${lan_case}")
   list(GET lan_args 1 lan_fault)
   list(GET lan_args 2 lan_domain)
