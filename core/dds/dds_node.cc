@@ -62,7 +62,8 @@ class AliveWriters final : public fdds::DataReaderListener {
 struct ReaderEntity {
   fdds::DataReader* reader;
   const WriterScopes* scopes;  // null with security off
-  std::unique_ptr<AliveWriters> alive;  // outlives the reader: ~Node::Impl deletes readers first
+  // A watch reader's only (MakeWatchReader); outlives the reader: ~Node::Impl deletes readers first.
+  std::unique_ptr<AliveWriters> alive;
 };
 
 // Content filters read fields through the types' TypeObjects, on the reader's side and on the
@@ -125,7 +126,6 @@ fdds::DomainParticipantQos LoopbackQos(const std::string& name) {
   return qos;
 }
 
-// The participant's QoS: from the XML profile when one is named, else the loopback default.
 // The XML profile the node's participant comes from: the option's, else the environment's; empty
 // for the loopback default.
 std::string ProfileOf(const NodeOptions& options) {
@@ -134,6 +134,7 @@ std::string ProfileOf(const NodeOptions& options) {
   return env != nullptr ? env : "";
 }
 
+// The participant's QoS: from the XML profile when one is named, else the loopback default.
 Result<fdds::DomainParticipantQos> ParticipantQos(const NodeOptions& options) {
   const std::string profile = ProfileOf(options);
   if (profile.empty()) return LoopbackQos(options.name);
@@ -264,9 +265,10 @@ Result<detail::ReaderEntity*> Node::Impl::NewReader(const std::string& topic, fd
     if (!f.ok()) return f.status();
     description = *f;
   }
-  auto alive = std::make_unique<detail::AliveWriters>();
+  // Only a watch reader listens: the agents' readers on the decision path get no callbacks.
+  auto alive = watch ? std::make_unique<detail::AliveWriters>() : nullptr;
   fdds::DataReader* r = subscriber->create_datareader(description, ReaderQos(preset, watch), alive.get(),
-                                                      fdds::StatusMask::liveliness_changed());
+                                                      watch ? fdds::StatusMask::liveliness_changed() : fdds::StatusMask::none());
   if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + description->get_name());
   readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r, scopes.get(), std::move(alive)}));
   return readers.back().get();
@@ -350,7 +352,7 @@ bool Reader<T>::Wait(std::chrono::milliseconds timeout) {
 
 template <typename T>
 bool Reader<T>::WriterAlive(const std::string& writer) const {
-  return entity_->alive->Alive(writer);
+  return entity_->alive != nullptr && entity_->alive->Alive(writer);
 }
 
 template <typename T>
