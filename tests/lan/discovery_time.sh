@@ -9,7 +9,7 @@ set -euo pipefail
 SIM=$1 DATA=$2 OUT=$3 DOMAIN=$4 ZONES=${5:-16} RUNS=${6:-3}
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 [ "$(id -u)" = 0 ] || { echo "skipped: needs root (a network namespace)"; exit 77; }
-NS=pt$DOMAIN-disc
+NS=pt$DOMAIN-$$-disc
 ip netns add "$NS"
 trap 'ip netns pids "$NS" | xargs -r kill -9 2> /dev/null; ip netns del "$NS"' EXIT
 ip -n "$NS" link set lo up

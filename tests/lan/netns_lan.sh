@@ -60,7 +60,9 @@ FAULT_AT=$((3 * STEPS_PER_DAY + STEPS_PER_DAY / 2))
 
 [ "$(id -u)" = 0 ] || { echo "skipped: network namespaces need root"; exit 77; }
 command -v ip > /dev/null || { echo "skipped: no ip (iproute2)"; exit 77; }
-P=pt$DOMAIN-
+# The shell's pid is in every namespace's name: a namespace left by a run that was killed, or
+# one of a second checkout's runs at the same time, must not stop this one.
+P=pt$DOMAIN-$$-
 ip netns add "${P}probe" 2> /dev/null || { echo "skipped: ip netns add fails here"; exit 77; }
 delay_by=
 if ((DELAY_MS + JITTER_MS > 0)); then
