@@ -21,6 +21,7 @@ add_library(plugtherm_core STATIC
   control/response_model.cc
   control/manual_hold.cc
   control/warm_up.cc
+  control/week_schedule.cc
   control/occupant_preference.cc
   control/setpoint_source.cc
   control/reading_rules.cc

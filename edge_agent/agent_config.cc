@@ -53,6 +53,9 @@ Status ValidateAgentConfig(const AgentConfig& c) {
 // ---- Home tables ------------------------------------------------------------------------
 namespace {
 
+// A topic the agent subscribes or publishes to: one topic, not a filter.
+bool IsPlainTopic(const std::string& topic) { return !topic.empty() && topic.find_first_of("#+") == std::string::npos; }
+
 // A sub-table of `top`, or null when absent; a key of another type is refused.
 const toml::table* SubTable(const toml::table& top, TomlKeys& k, const char* key) {
   k.Table(key);
@@ -144,7 +147,7 @@ Status ReadOneReading(const toml::table& t, const std::string& path, const std::
     if (r.device.empty()) return fail("source 'iio' needs device (/sys/bus/iio/devices/iio:deviceN)");
   } else if (source == "mqtt") {
     r.kind = SourceKind::kMqtt;
-    if (r.topic.empty() || r.topic.find_first_of("#+") != std::string::npos) return fail("source 'mqtt' needs a topic without wildcards");
+    if (!IsPlainTopic(r.topic)) return fail("source 'mqtt' needs a topic without wildcards");
   } else if (source == "constant") {
     r.kind = SourceKind::kConstant;
     if (Status s = control::CheckReading(r.reading, r.value); !s.ok()) return fail("value: " + s.message());
@@ -218,7 +221,7 @@ Status ReadHomeAssistantKeys(const toml::table& t, const std::string& path, Home
     if (ha.presets.empty()) return Status::InvalidArgument(fmt::format("{}: home_assistant.presets is empty", path));
   }
   if (Status s = k.Finish(); !s.ok()) return s;
-  if (ha.discovery_prefix.empty() || ha.discovery_prefix.find_first_of("#+") != std::string::npos)
+  if (!IsPlainTopic(ha.discovery_prefix))
     return Status::InvalidArgument(fmt::format("{}: key home_assistant.discovery_prefix must be a topic without wildcards", path));
   return Status::Ok();
 }
@@ -248,7 +251,16 @@ Status ReadHomeKeys(const toml::table& top, TomlKeys& k, const std::string& path
     dk.String("running_field", h.device.running_field);
     dk.String("time_field", h.device.time_field);
     dk.Number("rated_power_w", h.device.rated_power_w, 0, kMaxRatedPowerW);
+    if (!h.device.running_topic.empty() && !IsPlainTopic(h.device.running_topic)) dk.Refuse("running_topic", "a topic without wildcards");
     if (Status s = dk.Finish(); !s.ok()) return s;
+  }
+  if (const toml::table* t = SubTable(top, k, "presence")) {
+    TomlKeys pk(*t, path, "presence");
+    pk.String("topic", h.presence.topic, true);
+    pk.String("field", h.presence.field);
+    pk.Number("max_age_s", h.presence.max_age_s, 0, 30 * 86400.0);
+    if (!IsPlainTopic(h.presence.topic)) pk.Refuse("topic", "a topic without wildcards");
+    if (Status s = pk.Finish(); !s.ok()) return s;
   }
   return Status::Ok();
 }
@@ -262,6 +274,7 @@ Status ValidateHomeConfig(const HomeConfig& h) {
   if (!h.setpoint_topic.empty() && !mqtt) return Status::InvalidArgument("edge: [setpoint.mqtt] needs [mqtt] url");
   if (h.home_assistant && !mqtt) return Status::InvalidArgument("edge: [home_assistant] needs [mqtt] url");
   if (!h.device.running_topic.empty() && !mqtt) return Status::InvalidArgument("edge: [device] running_topic needs [mqtt] url");
+  if (!h.presence.topic.empty() && !mqtt) return Status::InvalidArgument("edge: [presence] topic needs [mqtt] url");
   return Status::Ok();
 }
 

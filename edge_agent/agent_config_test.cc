@@ -97,6 +97,8 @@ TEST(AgentConfig, TheHomeExampleLoadsAndValidates) {
   ASSERT_EQ(c.home.ha.presets.size(), 3u);
   EXPECT_EQ(c.home.safety.stale_fallback_minutes, 30);
   EXPECT_EQ(c.home.safety.frost_protection_c, 7);
+  EXPECT_EQ(c.home.presence.topic, "homeassistant/person/alice/state");
+  EXPECT_EQ(c.controller.occupancy.ToString(), "mon-fri 06-09 17-23; sat-sun 08-23");
 }
 
 // Each home value is refused where it is read, naming its key.
@@ -125,6 +127,11 @@ TEST(AgentConfig, HomeValuesAreCheckedAndNamed) {
       {"[safety]\nfrost = 7\n", "unknown key safety.frost"},
       {"[device]\nrated_power_w = 1500\n", "device.running_topic"},
       {"[device]\nrunning_topic = \"t\"\nrated_power_w = -1\n", "device.rated_power_w = -1 is outside"},
+      {"[device]\nrunning_topic = \"z/#\"\n", "device.running_topic must be a topic without wildcards"},
+      {"[presence]\nfield = \"occupancy\"\n", "presence.topic is required"},
+      {"[presence]\ntopic = \"homeassistant/person/+/state\"\n", "presence.topic must be a topic without wildcards"},
+      {"[presence]\ntopic = \"p\"\nmax_age_s = -5\n", "presence.max_age_s = -5 is outside"},
+      {"[presence]\ntopic = \"p\"\nwho = \"alice\"\n", "unknown key presence.who"},
   };
   for (const auto& [text, expected] : cases) {
     AgentConfig c;
@@ -219,8 +226,8 @@ TEST(AgentConfig, FlagValuesPassTheSameRule) {
   bad.zone_id = std::string(300, 'z');
   EXPECT_NE(ValidateAgentConfig(bad).message().find("zone_id of 300 characters"), std::string::npos);
   bad = c;
-  bad.controller.occupied_from_hour = 30;
-  EXPECT_NE(ValidateAgentConfig(bad).message().find("occupied_from_hour"), std::string::npos);
+  bad.controller.occupancy = control::WeekSchedule{};  // not one occupied hour
+  EXPECT_NE(ValidateAgentConfig(bad).message().find("occupancy"), std::string::npos);
   bad = c;
   bad.security_dir = "/nonexistent/plugtherm-security";  // --security: names the missing file
   EXPECT_NE(ValidateAgentConfig(bad).message().find("/nonexistent/plugtherm-security/ca.cert.pem"), std::string::npos)

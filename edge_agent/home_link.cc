@@ -79,6 +79,7 @@ Result<std::unique_ptr<HomeLink>> HomeLink::Create(const AgentConfig& config, Lo
     for (const std::string& t : link->readings_.Topics()) (void)link->client_->Subscribe(t);
     if (!h.zone_state_topic.empty()) (void)link->client_->Subscribe(h.zone_state_topic);
     if (!h.device.running_topic.empty()) (void)link->client_->Subscribe(h.device.running_topic);
+    if (!h.presence.topic.empty()) (void)link->client_->Subscribe(h.presence.topic);
     if (h.home_assistant)
       for (const std::string* t : {&link->topics_.mode_set, &link->topics_.target_set, &link->topics_.preset_set})
         (void)link->client_->Subscribe(*t);
@@ -178,6 +179,14 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
       Refuse(e.topic, s);
     }
   }
+  if (e.topic == config_.home.presence.topic) {
+    // Timed like a device report: by the house's clock in a simulated house.
+    const double at_s = StatesOverMqtt() ? device_now_s_ : static_cast<double>(wall_s);
+    if (Status s = presence_.Offer(e.payload, config_.home.presence.field, at_s); !s.ok()) {
+      ++rejected_payloads_;
+      Refuse(e.topic, s);
+    }
+  }
   if (Status s = readings_.Offer(e.topic, e.payload, wall_s); !s.ok()) {
     ++rejected_payloads_;
     Refuse(e.topic, s);
@@ -272,8 +281,12 @@ void HomeLink::PublishAction(const SetpointCommand& command, double indoor_c) {
                   HvacAction(command, indoor_c, device_.known() ? std::optional<bool>(device_.running()) : std::nullopt));
 }
 
-control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control::Observation& obs, LocalSeconds local_now) {
+control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control::Observation& measured, LocalSeconds local_now) {
   last_local_ = local_now;
+  // Presence is the home's, not the zone's readings (it does not travel in ZoneState): it joins
+  // here, timed by the clock FillReadings used for this step.
+  control::Observation obs = measured;
+  if (!config_.home.presence.topic.empty()) obs.present = presence_.At(device_now_s_, config_.home.presence.max_age_s);
   if (manual_c_ && local_now >= manual_until_) {
     log_(fmt::format("manual target {:.1f} C ended; learning resumes", *manual_c_));
     manual_c_.reset();

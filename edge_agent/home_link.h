@@ -51,7 +51,8 @@ class HomeLink {
   // step's energy as time running x rated power, up to `state_time_s` in a simulated house (its
   // clock is the house's, StatesOverMqtt) and up to `wall_s` in a real one.
   Status FillReadings(control::Observation& obs, int64_t wall_s, int64_t state_time_s);
-  // The step under the current mode and manual target.
+  // The step under the current mode and manual target, with what the presence sensor says
+  // (Observation::present).
   control::Decision Decide(control::DecisionCycle& cycle, const control::Observation& obs, LocalSeconds local_now);
   // Sends the decision to the sinks (unless mode is off) and the agent's state to MQTT.
   void Publish(const control::Decision& d, const msg::AgentStatus& status);
@@ -87,6 +88,7 @@ class HomeLink {
   ReadingSet readings_;
   SafetyGuard safety_;
   RunningState device_;
+  PresenceState presence_;
   double device_now_s_ = 0;  // the clock of a device report that carries no time of its own
   bool metered_ = false;  // an energy reading is configured
   std::unique_ptr<mqtt::Client> client_;

@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   int domain = -1;
   double tradeoff = 0, timeout = 0;
   uint64_t seed = 0;
-  int occupied_from = 0, occupied_until = 0, precondition = 0;
+  int precondition = 0;
+  std::string occupancy;
   std::string state_dir, profile, security;
   bool lockstep = false;
   using plugtherm::cli::kCount;
@@ -48,10 +49,7 @@ int main(int argc, char** argv) {
                                   ->check(kFiniteNumber);
   CLI::Option* tradeoff_flag = app.add_option("--tradeoff", tradeoff, "0 comfort .. 1 energy")->check(kFiniteNumber);
   CLI::Option* seed_flag = app.add_option("--seed", seed, "seed of every random choice")->check(kCount);
-  CLI::Option* from_flag =
-      app.add_option("--occupied-from", occupied_from, "first controlled hour (key occupied_from_hour)")->check(kCount);
-  CLI::Option* until_flag =
-      app.add_option("--occupied-until", occupied_until, "end of the controlled hours (key occupied_until_hour)")->check(kCount);
+  app.add_option("--occupancy", occupancy, "the week's occupied hours, e.g. 'mon-fri 07-09 17-23; sat-sun 08-23' (key occupancy)");
   CLI::Option* precondition_flag =
       app.add_option("--precondition-hours", precondition, "hours before occupancy the heat pump may run (key precondition_hours)")
           ->check(kCount);
@@ -85,8 +83,14 @@ int main(int argc, char** argv) {
   if (timeout_flag->count() > 0) config.remote_timeout_s = timeout;
   if (tradeoff_flag->count() > 0) config.controller.tradeoff = tradeoff;
   if (seed_flag->count() > 0) config.controller.seed = seed;
-  if (from_flag->count() > 0) config.controller.occupied_from_hour = occupied_from;
-  if (until_flag->count() > 0) config.controller.occupied_until_hour = occupied_until;
+  if (!occupancy.empty()) {
+    auto week = plugtherm::control::WeekSchedule::Parse(occupancy);
+    if (!week.ok()) {
+      plugtherm::PrintErr("plugtherm-edge: --occupancy: {}\n", week.status().message());
+      return 2;
+    }
+    config.controller.occupancy = *week;
+  }
   if (precondition_flag->count() > 0) config.controller.precondition_hours = precondition;
   if (lockstep) config.lockstep = true;
   if (exit_with_parent) config.exit_with_parent = true;

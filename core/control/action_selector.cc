@@ -19,7 +19,8 @@ bool InRulePeriod(const ControllerConfig& config, const SelectorInput& in) {
 // Whether the network decides at `now` (every decide_every_periods occupied periods).
 bool NetworkDecidesAt(const ControllerConfig& config, LocalSeconds now) {
   if (config.decide_every_periods <= 1) return true;
-  const int64_t into_day = ((now % 86400) + 86400) % 86400 - static_cast<int64_t>(config.occupied_from_hour) * 3600;
+  // Counted from midnight, so that every period of a day has the same phase whatever the week.
+  const int64_t into_day = ((now % 86400) + 86400) % 86400;
   return (into_day / config.period_s) % config.decide_every_periods == 0;
 }
 

@@ -115,8 +115,6 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
           {"initial_setpoint_c", c.initial_setpoint_c, c.bounds.min_c, c.bounds.max_c},
           {"comfort_limit", c.comfort_limit, 0.05, 3},
           {"period_s", D(c.period_s), 1, 3600},
-          {"occupied_from_hour", D(c.occupied_from_hour), 0, 23},
-          {"occupied_until_hour", D(c.occupied_until_hour), D(c.occupied_from_hour) + 1, 24},
           {"precondition_hours", D(c.precondition_hours), 0, 12},
           {"min_transitions_to_train", D(c.min_transitions_to_train), 1, 100000},
           {"metabolic_rate_met", a.metabolic_rate_met, 0.8, 4},
@@ -141,6 +139,7 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
       });
       !s.ok())
     return s;
+  if (c.occupancy.OccupiedHoursPerWeek() == 0) return Status::InvalidArgument("occupancy: no occupied hour in the week");
   return ValidateNfqConfig(c.nfq);
 }
 

@@ -8,6 +8,7 @@
 #include "core/control/comfort_assumptions.h"
 #include "core/control/features.h"
 #include "core/control/rules.h"
+#include "core/control/week_schedule.h"
 #include "core/learning/exploration.h"
 #include "core/learning/nfq_trainer.h"
 #include "core/util/status.h"
@@ -34,21 +35,16 @@ struct ControllerConfig {
   SetpointBounds bounds;              // (paper) 20..27 C
   double initial_setpoint_c = 22.0;   // first set-point of a new controller
   int period_s = 600;                 // (paper) 10 minutes
-  int occupied_from_hour = 6;         // (paper) controlled 06:00-21:00
-  int occupied_until_hour = 21;
-  // The controlled hours [occupied_from_hour, occupied_until_hour) of the local day.
-  bool IsOccupiedHour(int hour) const { return hour >= occupied_from_hour && hour < occupied_until_hour; }
+  // (paper) controlled 06:00-21:00 every day; a home's week, e.g. "mon-fri 06-09 17-23; sat-sun
+  // 08-23" (control/week_schedule.h). Keys occupancy, or occupied_from_hour + occupied_until_hour.
+  WeekSchedule occupancy = WeekSchedule::EveryDay(6, 21);
+  bool IsOccupied(LocalSeconds t) const { return occupancy.IsOccupied(t); }
   // The heat pump may run in the precondition_hours before occupancy begins, so the rooms are
   // warm (or cool) when people arrive, as Nest's Early-On and ecobee's Smart Recovery do. Comfort
   // is scored in occupied hours only; the energy of every hour counts. 0: off until occupancy (the
   // paper's, nfq-paper and Table 1); 2 in nfq's preset and those derived from it.
   int precondition_hours = 0;
-  bool IsWarmUpHour(int hour) const {
-    if (IsOccupiedHour(hour)) return false;
-    for (int ahead = 1; ahead <= precondition_hours; ++ahead)
-      if (IsOccupiedHour((hour + ahead) % 24)) return true;
-    return false;
-  }
+  bool IsWarmUp(LocalSeconds t) const { return occupancy.IsLeadUp(t, precondition_hours); }
   // A pending transition older than this many periods is dropped rather than learned from
   // (the observation that would close it is missing).
   int max_transition_gap_periods = 2;

@@ -21,6 +21,25 @@ void ReadNetworkKeys(TomlKeys& k, const FeatureConfig& features, learning::MlpSh
 
 }  // namespace
 
+void ReadWeekScheduleKeys(TomlKeys& k, const char* text_key, const char* from_key, const char* until_key,
+                          WeekSchedule& out) {
+  std::string text;
+  int from = -1, until = -1;
+  k.Get(text_key, text);
+  k.Integer(from_key, from, 0, 23);
+  k.Integer(until_key, until, 1, 24);
+  const bool hours = from >= 0 || until >= 0;
+  const bool week = k.Present(text_key);
+  if (week && hours) return k.Refuse(text_key, fmt::format("given alone: {} and {} say the same", from_key, until_key));
+  if (hours && (from < 0 || until < 0)) return k.Refuse(from < 0 ? from_key : until_key, fmt::format("given with {}", from < 0 ? until_key : from_key));
+  if (hours && until <= from) return k.Refuse(until_key, fmt::format("later than {} ({})", from_key, from));
+  if (hours) out = WeekSchedule::EveryDay(from, until);
+  if (!week) return;
+  auto parsed = WeekSchedule::Parse(text);
+  if (!parsed.ok()) return k.Invalid(text_key, parsed.status().message());
+  out = *parsed;
+}
+
 void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   std::string variant = ToString(cc.variant);
   k.Get("controller", variant);
@@ -35,8 +54,7 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("initial_setpoint_c", cc.initial_setpoint_c);
   k.Get("comfort_limit", cc.comfort_limit);
   k.Get("period_s", cc.period_s);
-  k.Get("occupied_from_hour", cc.occupied_from_hour);
-  k.Get("occupied_until_hour", cc.occupied_until_hour);
+  ReadWeekScheduleKeys(k, "occupancy", "occupied_from_hour", "occupied_until_hour", cc.occupancy);
   k.Get("precondition_hours", cc.precondition_hours);
   k.Get("metabolic_rate_met", cc.comfort.metabolic_rate_met);
   k.Get("air_speed_m_s", cc.comfort.air_speed_m_s);

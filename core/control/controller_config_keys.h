@@ -13,6 +13,12 @@ namespace plugtherm::control {
 // Errors (a wrong type, an unknown action encoding) are kept in `keys` for Finish() to return.
 void ReadControllerKeys(TomlKeys& keys, ControllerConfig& config);
 
+// A week's occupancy from `text_key` (WeekSchedule's text) or, every day alike, from the pair
+// `from_key` (0..23) and `until_key` (from + 1..24), which come together and never with the text:
+// the one rule for the controller's keys and a building's [occupancy] table. Absent: `out` stays.
+void ReadWeekScheduleKeys(TomlKeys& keys, const char* text_key, const char* from_key, const char* until_key,
+                          WeekSchedule& out);
+
 // A file of controller keys only: parse, read, refuse unknown keys and invalid values.
 Status LoadControllerConfig(const std::string& path, ControllerConfig& config);
 

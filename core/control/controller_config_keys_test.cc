@@ -53,7 +53,10 @@ TEST(ControllerConfigKeys, ValuesOutsideTheirRangeAreNamed) {
                            "nfq_epochs = 2.5", "nfq_iterations = 1000000000", "clothing_winter_clo = 10.0",
                            "hidden_units = [4, 4, 4, 4, 4, 4, 4, 4, 4]", "period_s = 1.5",
                            "seed = 1.8446744073709552e19", "seed = -1", "precondition_hours = 13",
-                           "precondition_hours = -1"}) {
+                           "precondition_hours = -1", "occupied_from_hour = 6", "occupied_until_hour = 21",
+                           "occupancy = \"mon-fri 06-21\"\noccupied_from_hour = 6\noccupied_until_hour = 21",
+                           "occupancy = \"weekdays 06-21\"", "occupancy = \"mon 21-06\"", "occupancy = \"mon\"",
+                           "occupancy = \"\"", "occupancy = 6"}) {
     for (ControllerVariant v : {ControllerVariant::kNfq, ControllerVariant::kNfqPaper}) {
       auto c = ControllerConfigFor(v, Write(std::string(line) + "\n"));
       ASSERT_FALSE(c.ok()) << line;
@@ -67,14 +70,27 @@ TEST(ControllerConfigKeys, ValuesOutsideTheirRangeAreNamed) {
 
 // Warm-up hours run up to occupancy, across midnight too.
 TEST(ControllerConfigKeys, WarmUpHoursLeadUpToOccupancy) {
-  auto c = ControllerConfigFor(ControllerVariant::kNfq, Write("precondition_hours = 3\noccupied_from_hour = 1\n"));
+  auto c = ControllerConfigFor(ControllerVariant::kNfq,
+                               Write("precondition_hours = 3\noccupied_from_hour = 1\noccupied_until_hour = 21\n"));
   ASSERT_TRUE(c.ok()) << c.status().ToString();
+  const LocalSeconds monday = FromCivil(2021, 1, 4);
   std::vector<int> warm;
   for (int h = 0; h < 24; ++h)
-    if (c->IsWarmUpHour(h)) warm.push_back(h);
+    if (c->IsWarmUp(monday + h * 3600)) warm.push_back(h);
   EXPECT_EQ(warm, (std::vector<int>{0, 22, 23}));
   c->precondition_hours = 0;
-  for (int h = 0; h < 24; ++h) EXPECT_FALSE(c->IsWarmUpHour(h)) << h;
+  for (int h = 0; h < 24; ++h) EXPECT_FALSE(c->IsWarmUp(monday + h * 3600)) << h;
+}
+
+// The week's text and the every-day pair are one rule: both give the schedule they say.
+TEST(ControllerConfigKeys, OccupancyIsAWeek) {
+  auto week = ControllerConfigFor(ControllerVariant::kNfq, Write("occupancy = \"mon-fri 07-09 17-23; sat-sun 08-23\"\n"));
+  ASSERT_TRUE(week.ok()) << week.status().ToString();
+  EXPECT_EQ(week->occupancy.ToString(), "mon-fri 07-09 17-23; sat-sun 08-23");
+  auto daily = ControllerConfigFor(ControllerVariant::kNfq, Write("occupied_from_hour = 8\noccupied_until_hour = 18\n"));
+  ASSERT_TRUE(daily.ok()) << daily.status().ToString();
+  EXPECT_EQ(daily->occupancy.ToString(), "daily 08-18");
+  EXPECT_EQ(PresetConfig(ControllerVariant::kNfqPaper).occupancy.ToString(), "daily 06-21");
 }
 
 // The file's `controller` key picks the preset; asking for another variant is an error.

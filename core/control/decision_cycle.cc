@@ -79,8 +79,8 @@ Status DecisionCycle::Validate(const Observation& o) const {
   return Status::Ok();
 }
 
-bool DecisionCycle::Occupied(LocalSeconds t) const {
-  return config_.IsOccupiedHour(ToCivil(t).hour);
+bool DecisionCycle::Occupied(LocalSeconds t, const Observation& obs) const {
+  return obs.present.value_or(config_.IsOccupied(t));
 }
 
 Status DecisionCycle::Persist(const Transition& t) {
@@ -179,10 +179,11 @@ Status DecisionCycle::SetTradeoff(double tradeoff) {
 
 Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> manual_setpoint_c) {
   const LocalSeconds now = clock_->Now();
-  const bool occupied = Occupied(now);
+  const bool occupied = Occupied(now, obs);
   // Before occupancy the heat pump warms the rooms to the set-point the day will start from; no
-  // move is chosen and no transition recorded (comfort in an empty room teaches nothing).
-  const bool warming = !occupied && config_.IsWarmUpHour(ToCivil(now).hour);
+  // move is chosen and no transition recorded (comfort in an empty room teaches nothing). The
+  // schedule says when people come: a sensor that says "away" now cannot.
+  const bool warming = !occupied && config_.IsWarmUp(now);
   if (warming) setpoint_c_ = WarmUpSetpoint(config_, transitions_, setpoint_c_);  // and the day starts from it
   Decision d;
   d.setpoint_c = setpoint_c_;

@@ -38,6 +38,9 @@ struct Observation {
   double indoor_c = 21;
   double mean_radiant_c = std::numeric_limits<double>::quiet_NaN();  // NaN: not measured
   double energy_kwh = 0;      // HVAC electricity since the previous observation
+  // Someone is at home, as a presence sensor says: it wins over the schedule (occupancy).
+  // Empty: no sensor, or it does not know; the schedule decides.
+  std::optional<bool> present;
 };
 
 struct Decision {
@@ -143,7 +146,8 @@ class DecisionCycle {
                 Options options);
   Decision StepWith(const Observation& obs, std::optional<double> manual_setpoint_c);
   Status Validate(const Observation& obs) const;
-  bool Occupied(LocalSeconds t) const;
+  // The presence sensor when it knows, else the schedule.
+  bool Occupied(LocalSeconds t, const Observation& obs) const;
   // Appends t to the book after any transitions it refused before, all in one transaction.
   Status Persist(const Transition& t);
   // Closes the pending transition with obs as its next state; returns whether it was terminal.

@@ -120,6 +120,32 @@ TEST(DecisionCycle, UnoccupiedTurnsHvacOffAndClosesTheLastTransition) {
   EXPECT_EQ(f.cycle->transitions().size(), 1u);
 }
 
+// A home's week: the weekend is occupied at noon, a weekday is not; a presence sensor that knows
+// wins over the schedule both ways, and warm-up follows the schedule whatever it says.
+TEST(DecisionCycle, TheWeekAndThePresenceSensorSayWhoIsHome) {
+  ControllerConfig config = PresetConfig(ControllerVariant::kPmvRule);
+  config.occupancy = *WeekSchedule::Parse("mon-fri 07-09 17-23; sat-sun 08-23");
+  config.precondition_hours = 2;
+  Fixture f(config);
+  Observation o = Comfortable();
+  const auto at = [&](int day, int hour, std::optional<bool> present) {
+    f.clock.Set(FromCivil(2021, 1, day, hour, 0));
+    o.present = present;
+    return f.cycle->Step(o);
+  };
+  EXPECT_FALSE(at(4, 12, std::nullopt).hvac_on) << "Monday noon: at work";
+  EXPECT_TRUE(at(9, 12, std::nullopt).hvac_on) << "Saturday noon: at home";
+  EXPECT_EQ(at(9, 12, std::nullopt).source, SetpointSource::kRule);
+  const Decision early = at(11, 12, true);  // Monday, home ill
+  EXPECT_TRUE(early.hvac_on);
+  EXPECT_EQ(early.source, SetpointSource::kRule);
+  const Decision away = at(16, 12, false);  // Saturday, away for the weekend
+  EXPECT_FALSE(away.hvac_on);
+  EXPECT_EQ(away.source, SetpointSource::kUnoccupied);
+  EXPECT_EQ(at(18, 5, false).source, SetpointSource::kWarmUp) << "the schedule says they come at 07";
+  EXPECT_TRUE(at(18, 7, std::nullopt).hvac_on);
+}
+
 // precondition_hours: in the hours before occupancy the heat pump runs, at the set-point the last
 // morning settled on (an hour in), and nothing is learnt from the empty rooms.
 TEST(DecisionCycle, WarmsUpBeforeOccupancyToWhereTheLastMorningSettled) {

@@ -61,7 +61,7 @@ TEST(LearningConfigDigest, AgentOnlySettingsLeaveItAlone) {
   ControllerConfig c;
   c.tradeoff = 0.9;
   c.seed = 77;
-  c.occupied_from_hour = 7;
+  c.occupancy = WeekSchedule::EveryDay(7, 19);
   c.min_transitions_to_train = 40;
   c.exploration.floor = 0.2;
   EXPECT_EQ(LearningConfigDigest(c), base);

@@ -57,7 +57,7 @@ ResponseModel ResponseModel::Fit(const ControllerConfig& config, const std::vect
   int n = 0;
   for (size_t i = 0; i < end; ++i) {
     const Transition& t = transitions[i];
-    if (t.manual || t.step_time < from || !config.IsOccupiedHour(ToCivil(t.step_time).hour)) continue;
+    if (t.manual || t.step_time < from || !config.IsOccupied(t.step_time)) continue;
     const Inputs x = MakeInputs(t.state, t.pmv, SetpointBefore(config, t), t.action, t.step_time);
     const Eigen::Map<const Eigen::Matrix<double, kInputs, 1>> v(x.data());
     a.noalias() += v * v.transpose();

@@ -79,10 +79,14 @@ class TomlKeys {
     else if constexpr (std::is_integral_v<T>) Integer(key, out);
     else Number(key, out);
   }
+  // Whether the table has `key` (a reader still has to ask for it).
+  bool Present(const char* key) const { return table_.get(key) != nullptr; }
   // A key read elsewhere (a sub-table).
   void Table(const char* key) { seen_.insert(key); }
   // An error of a value that has the right type but is not allowed.
   void Refuse(const char* key, const std::string& why) { Fail(fmt::format("key {} must be {}", Name(key), why)); }
+  // The same, for a value whose own parser said what is wrong.
+  void Invalid(const char* key, const std::string& what) { Fail(fmt::format("key {}: {}", Name(key), what)); }
 
   // The first error, else an error naming a key that no reader asked for, else Ok.
   Status Finish() const {

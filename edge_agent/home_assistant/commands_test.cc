@@ -25,8 +25,7 @@ TEST(HaCommands, ModesTemperaturesAndPresetsAreChecked) {
 
 TEST(HaCommands, AManualTargetEndsAfterItsHoursOrAtTheNextOccupiedPeriod) {
   control::ControllerConfig c;
-  c.occupied_from_hour = 7;
-  c.occupied_until_hour = 22;
+  c.occupancy = control::WeekSchedule::EveryDay(7, 22);
   const LocalSeconds evening = FromCivil(2026, 12, 16, 20, 30);
   EXPECT_EQ(ManualTargetEnd(evening, 2, c), evening + 7200);
   EXPECT_EQ(ManualTargetEnd(evening, 24, c), FromCivil(2026, 12, 17, 7, 0));

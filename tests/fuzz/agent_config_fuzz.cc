@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!edge::ValidateAgentConfig(config).ok()) return 0;
   fuzz::Require(config.remote_timeout_s > 0 && std::isfinite(config.remote_timeout_s), "finite positive timeout");
   fuzz::Require(config.controller.period_s >= 1, "positive period");
-  fuzz::Require(config.controller.occupied_from_hour < config.controller.occupied_until_hour, "hours ordered");
+  fuzz::Require(config.controller.occupancy.OccupiedHoursPerWeek() > 0, "an occupied hour");
   fuzz::Require(!config.zone_id.empty() && config.zone_id.size() <= 64, "zone id length");
   return 0;
 }

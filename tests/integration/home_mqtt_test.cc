@@ -391,6 +391,24 @@ TEST_F(HomeMqtt, TheDeviceSaysWhatItDoesAndWhatItUses) {
   EXPECT_EQ(idle_kwh, 0.0);
 }
 
+// A Home Assistant person over mqtt_statestream: "not_home" switches the device off in hours the
+// schedule calls occupied (all of them here), "home" brings it back, nonsense is refused.
+TEST_F(HomeMqtt, APresenceSensorWinsOverTheSchedule) {
+  StartAgent(4, "[presence]\ntopic = \"homeassistant/person/alice/state\"\n");
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["hvac_on"] == true; }).is_null()) << Log();
+  ha_->Publish("homeassistant/person/alice/state", "not_home", true);
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["hvac_on"] == false && j["source"] == "unoccupied"; }).is_null())
+      << Log();
+  EXPECT_TRUE(ha_->WaitFor("test/trv/set", [](const std::string& p) { return p.find("\"off\"") != std::string::npos; }))
+      << ha_->Last("test/trv/set");
+  ha_->Publish("homeassistant/person/alice/state", "in the garden", true);
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["rejected_payloads"] == 1; }).is_null()) << Log();
+  EXPECT_EQ(json::parse(ha_->Last(Topic("/state")))["source"], "unoccupied") << "a refused state changed what it knew";
+  ha_->Publish("homeassistant/person/alice/state", "home", true);
+  OutdoorReports();
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["hvac_on"] == true; }).is_null()) << Log();
+}
+
 // A person's mode and preset survive a kill -9: the restarted agent keeps a device that was
 // switched off, off.
 TEST_F(HomeMqtt, ARestartKeepsWhatThePersonSet) {

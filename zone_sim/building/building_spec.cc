@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
+#include "core/control/controller_config_keys.h"
 #include "core/util/range_check.h"
 #include "core/util/toml_keys.h"
 
@@ -127,15 +128,13 @@ Status ReadSpec(const toml::table& root, const std::string& file, BuildingSpec& 
     spec.occupied_schedule = true;
     TomlKeys r(*t, file, "occupancy");
     Occupancy& o = spec.occupancy;
-    r.Integer("from_hour", o.from_hour, 0, 23);
-    r.Integer("until_hour", o.until_hour, 1, 24);
+    control::ReadWeekScheduleKeys(r, "week", "from_hour", "until_hour", o.week);
     r.Integer("min_people", o.min_people, 0, 1000);
     r.Integer("max_people", o.max_people, 0, 1000);
     r.Number("sensible_w_per_person", o.sensible_w_per_person, 0, 500);
     r.Number("moisture_g_h_per_person", o.moisture_g_h_per_person, 0, 1000);
     if (Status s = r.Finish(); !s.ok()) return s;
     if (o.max_people < o.min_people) return Status::InvalidArgument(file + ": occupancy.max_people < min_people");
-    if (o.until_hour <= o.from_hour) return Status::InvalidArgument(file + ": occupancy.until_hour <= from_hour");
   }
   return ReadSurfaces(root, file, spec);
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/control/week_schedule.h"
 #include "core/util/status.h"
 #include "zone_sim/solar/solar.h"
 #include "zone_sim/thermal/iso13790_zone.h"
@@ -58,8 +59,8 @@ struct HeatPump {
 };
 
 struct Occupancy {
-  int from_hour = 6;   // occupied [from_hour, until_hour)
-  int until_hour = 21;
+  // Keys week (control/week_schedule.h's text) or from_hour + until_hour (every day alike).
+  control::WeekSchedule week = control::WeekSchedule::EveryDay(6, 21);
   int min_people = 1;
   int max_people = 1;  // people present each hour: seeded uniform in [min, max]
   double sensible_w_per_person = 75;  // ISO 7730 1.2 met seated, sensible part

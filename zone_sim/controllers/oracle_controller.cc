@@ -9,7 +9,7 @@
 namespace plugtherm::sim::controllers {
 namespace {
 
-int MonthOf(int64_t seconds_of_year) { return ToCivil(FromCivil(2021, 1, 1) + seconds_of_year).month; }
+int MonthOf(int64_t seconds_of_year) { return ToCivil(zone::kYearStart + seconds_of_year).month; }
 
 double StepToward(double from_c, double target_c) {
   if (target_c > from_c + 0.5) return from_c + 1.0;
@@ -20,11 +20,11 @@ double StepToward(double from_c, double target_c) {
 }  // namespace
 
 bool OracleController::Occupied(int64_t seconds_of_year) const {
-  return config_.IsOccupiedHour(static_cast<int>((seconds_of_year % 86400) / 3600));
+  return config_.IsOccupied(zone::kYearStart + seconds_of_year);
 }
 
 bool OracleController::WarmUp(int64_t seconds_of_year) const {
-  return config_.IsWarmUpHour(static_cast<int>((seconds_of_year % 86400) / 3600));
+  return config_.IsWarmUp(zone::kYearStart + seconds_of_year);
 }
 
 double OracleController::AbsPmv(const zone::ZoneStepResult& r, int64_t seconds_of_year) const {

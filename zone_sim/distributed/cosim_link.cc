@@ -101,9 +101,8 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
     std::vector<std::string> agent_args{o.bin_dir + "/plugtherm-edge", "--zone", a.zone_id, "--domain", domain, "--state-dir",
                                         o.state_dir + "/" + a.zone_id, "--trainer", "remote", "--remote-timeout",
                                         fmt::format("{}", o.remote_timeout_s), "--tradeoff", fmt::format("{}", a.config.tradeoff),
-                                        "--seed", std::to_string(a.config.seed), "--occupied-from",
-                                        std::to_string(a.config.occupied_from_hour), "--occupied-until",
-                                        std::to_string(a.config.occupied_until_hour), "--precondition-hours",
+                                        "--seed", std::to_string(a.config.seed), "--occupancy",
+                                        a.config.occupancy.ToString(), "--precondition-hours",
                                         std::to_string(a.config.precondition_hours), "--lockstep", "--exit-with-parent",
                                         "--controller", control::ToString(a.config.variant)};
     auto config_file = link->AgentConfigFile(a.zone_id);

@@ -29,6 +29,8 @@ nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {
   j["controller"] = o.controller.text;
   j["tradeoff"] = o.config.tradeoff;
   j["precondition_hours"] = o.config.precondition_hours;
+  // The building's week when it has one (PlanZones gives it to every controller).
+  j["occupancy"] = (o.building->occupied_schedule ? o.building->occupancy.week : o.config.occupancy).ToString();
   j["season"] = ToString(o.season);
   j["days"] = o.days > 0 ? std::min(o.days, SeasonDays(o.season)) : SeasonDays(o.season);
   j["zones"] = o.zones;

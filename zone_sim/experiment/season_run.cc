@@ -15,7 +15,7 @@ namespace {
 
 constexpr int kStepSeconds = 600;
 constexpr int kWarmupDays = 7;
-const LocalSeconds kYearStart = FromCivil(2021, 1, 1);  // any non-leap year: the EPW has 365 days
+using zone::kYearStart;
 
 // People present per step: a seeded draw per hour in [min, max] during occupied hours.
 std::vector<int> DrawPeople(const building::BuildingSpec& b, const zone::Drivers& d, uint64_t seed) {
@@ -24,13 +24,11 @@ std::vector<int> DrawPeople(const building::BuildingSpec& b, const zone::Drivers
   int current = 0;
   for (size_t i = 0; i < d.steps.size(); ++i) {
     const int64_t t = d.steps[i].seconds_of_year;
-    const int hour = static_cast<int>((t % 86400) / 3600);
     if (t % 3600 == 0) {
       const int span = b.occupancy.max_people - b.occupancy.min_people + 1;
       current = b.occupancy.min_people + static_cast<int>(rng.Below(static_cast<uint32_t>(span)));
     }
-    const bool occupied = hour >= b.occupancy.from_hour && hour < b.occupancy.until_hour;
-    people[i] = b.occupied_schedule && occupied ? current : 0;
+    people[i] = b.occupied_schedule && b.occupancy.week.IsOccupied(kYearStart + t) ? current : 0;
   }
   return people;
 }
@@ -185,8 +183,8 @@ class SeasonZones final : public SteppedZones {
     controllers::StepContext ctx;
     ctx.step = s;
     ctx.now = kYearStart + d.seconds_of_year;
-    ctx.occupied = config_.IsOccupiedHour(ToCivil(ctx.now).hour);
-    ctx.warm_up = config_.IsWarmUpHour(ToCivil(ctx.now).hour);
+    ctx.occupied = config_.IsOccupied(ctx.now);
+    ctx.warm_up = config_.IsWarmUp(ctx.now);
     const double radiant = config_.radiant_sensor ? z.zone.mean_radiant_c() : std::numeric_limits<double>::quiet_NaN();
     ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy};
     ctx.device_running_s = z.last_running_s;
@@ -205,7 +203,7 @@ class SeasonZones final : public SteppedZones {
     const zone::DriverStep& d = drivers_.steps[static_cast<size_t>(s)];
     const LocalSeconds now = kYearStart + d.seconds_of_year;
     const CivilTime civil = ToCivil(now);
-    const bool occupied = config_.IsOccupiedHour(civil.hour);
+    const bool occupied = config_.IsOccupied(now);
     const bool warmup = s < timeline_.warmup_steps;
     controllers::ControllerCommand cmd;
     if (warmup) {
@@ -298,10 +296,7 @@ Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& o) {
   if (!counts.ok()) return counts;
   const building::BuildingSpec& b = *o.building;
   control::ControllerConfig config = o.config;
-  if (b.occupied_schedule) {
-    config.occupied_from_hour = b.occupancy.from_hour;
-    config.occupied_until_hour = b.occupancy.until_hour;
-  }
+  if (b.occupied_schedule) config.occupancy = b.occupancy.week;
   // Every controller's settings pass the controller's rule, the rule-based ones too (their
   // tradeoff is reported), and the controller's period is the simulator's step.
   if (Status s = control::ValidateControllerConfig(config); !s.ok()) return Status::InvalidArgument("run: " + s.message());

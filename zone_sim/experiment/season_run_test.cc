@@ -133,6 +133,28 @@ TEST(SeasonRun, BaselinesWarmUpBeforeOccupancy) {
   }
 }
 
+// A building's week reaches every controller and the people: the home is empty on weekday
+// middays and full at weekend middays, and the heat pump runs only in and just before occupancy.
+TEST(SeasonRun, TheBuildingsWeekIsEveryonesSchedule) {
+  auto home = building::LoadBuildingSpec(kData + "/buildings/athens_home.toml");
+  ASSERT_TRUE(home.ok()) << home.status().ToString();
+  ASSERT_EQ(home->occupancy.week.ToString(), "mon-fri 06-09 17-23; sat-sun 08-23");
+  for (const char* controller : {"schedule", "nfq", "oracle"}) {
+    const RunResult r = Simulate(controller, Season::kWinter, 7, 1, 0.5, 1, &*home);
+    // 1-7 January 2021: Friday, Saturday, Sunday, Monday-Thursday.
+    EXPECT_EQ(r.total.occupied_steps, (5 * 9 + 2 * 15) * 6) << controller;
+    double weekday_noon_kwh = 0, weekend_noon_kwh = 0;
+    for (const TrajectoryPoint& p : r.trajectory) {
+      const CivilTime c = ToCivil(p.time);
+      const bool weekend = c.day == 2 || c.day == 3;
+      EXPECT_EQ(p.occupied, home->occupancy.week.IsOccupied(p.time)) << controller;
+      if (c.hour >= 10 && c.hour < 14) (weekend ? weekend_noon_kwh : weekday_noon_kwh) += p.energy_kwh;
+    }
+    EXPECT_EQ(weekday_noon_kwh, 0) << controller << ": ran while the home was empty";
+    EXPECT_GT(weekend_noon_kwh, 0) << controller << ": did not run while the home was full";
+  }
+}
+
 TEST(SeasonRun, CountsOccupiedStepsOfTheSeason) {
   const RunResult r = Simulate("schedule", Season::kWinter, 3);
   EXPECT_EQ(r.total.occupied_steps, 3 * 15 * 6);

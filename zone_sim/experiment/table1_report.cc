@@ -66,12 +66,12 @@ std::string Pct(double v) { return FormatFinite(v, "{:+.1f} %"); }
 
 std::string MarkdownIntro(const Table1Options& o, const SeasonView& w, const SeasonView& s, double wall_s) {
   std::string md = fmt::format("# Table 1 on {} with {}\n\n", o.building->name, std::filesystem::path(o.weather->epw().name).filename().string());
-  md += fmt::format("Seed {}; {}; winter 1 Jan - 31 Mar, summer 1 Jun - 31 Aug, 10-minute steps, occupied {:02}:00-{:02}:00. "
+  md += fmt::format("Seed {}; {}; winter 1 Jan - 31 Mar, summer 1 Jun - 31 Aug, 10-minute steps, occupied {}. "
                     "Savings are against the mean of the fixed set-points 20..27 C (energy {:.1f} / {:.1f} kWh, mean |PMV| "
                     "{:.3f} / {:.3f} winter / summer). Paper figures are for its Crete office in 2010, so only the pattern "
                     "compares. Made by `plugtherm-sim table1` in {:.0f} s.\n\n",
                     o.seed, o.days > 0 ? fmt::format("first {} days of each season", o.days) : "whole seasons",
-                    o.building->occupancy.from_hour, o.building->occupancy.until_hour, w.rbc_energy, s.rbc_energy,
+                    o.building->occupancy.week.ToString(), w.rbc_energy, s.rbc_energy,
                     w.rbc_pmv, s.rbc_pmv, wall_s);
   return md;
 }

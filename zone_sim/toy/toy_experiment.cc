@@ -22,7 +22,7 @@ class ToyRun final : public experiment::SteppedZones {
   void Decide(size_t, int64_t i) override {
     now_ = kStart + i * cfg_.period_s;
     clock_.Set(now_);
-    occupied_ = cfg_.IsOccupiedHour(ToCivil(now_).hour);
+    occupied_ = cfg_.IsOccupied(now_);
     obs_.outdoor_c = o_.weather.OutdoorC(now_);
     obs_.solar_w_m2 = o_.weather.SolarWm2(now_);
     obs_.indoor_c = zone_.indoor_c();

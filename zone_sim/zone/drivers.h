@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/util/clock.h"
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/weather/weather_series.h"
 
@@ -26,6 +27,10 @@ struct Drivers {
   int dt_s = 600;
   std::vector<DriverStep> steps;
 };
+
+// The simulator's calendar: seconds_of_year count from 1 January of this (non-leap) year, so a
+// step's local time, and so its weekday, is kYearStart + seconds_of_year.
+inline const LocalSeconds kYearStart = FromCivil(2021, 1, 1);
 
 // n steps of dt_s from start_s (seconds of the year, local standard time).
 Drivers BuildDrivers(const building::BuildingSpec& spec, const weather::WeatherSeries& weather, int64_t start_s,
