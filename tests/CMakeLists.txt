@@ -17,6 +17,7 @@ add_executable(plugtherm-unit-tests
   ../core/control/decision_cycle_test.cc
   ../core/control/occupant_preference_test.cc
   ../core/control/week_schedule_test.cc
+  ../core/control/warm_up_test.cc
   ../core/control/action_selector_test.cc
   ../core/control/response_model_test.cc
   ../core/control/nfq_rules_test.cc
@@ -46,6 +47,7 @@ add_executable(plugtherm-sim-tests
   ../zone_sim/experiment/season_run_test.cc
   ../zone_sim/experiment/report_test.cc
   ../zone_sim/experiment/compare_report_test.cc
+  ../zone_sim/experiment/compare_test.cc
 )
 # The physics and the in-process runs build and test without Fast DDS: plugtherm_sim alone.
 target_link_libraries(plugtherm-sim-tests PRIVATE plugtherm_sim GTest::gtest_main)

@@ -73,9 +73,11 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.anticipate_margin = 0.05;
   c.network_decides = false;
   c.learn_preference = true;
-  // Rooms warm when people arrive, as owners of Nest or ecobee expect (README "A real home's
-  // control problem": measured against the baselines with the same start time).
-  c.precondition_hours = 2;
+  // Rooms warm when people arrive, as owners of Nest or ecobee expect, and when to start within
+  // these hours is learnt per period (README "A real home's control problem": a fixed 2 hours
+  // lost to it in 11 of 12 cells of the office and the home, and tied in the 12th).
+  c.precondition_hours = 4;
+  c.learn_warm_up = true;
   return c;
 }
 

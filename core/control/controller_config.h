@@ -42,9 +42,14 @@ struct ControllerConfig {
   // The heat pump may run in the precondition_hours before occupancy begins, so the rooms are
   // warm (or cool) when people arrive, as Nest's Early-On and ecobee's Smart Recovery do. Comfort
   // is scored in occupied hours only; the energy of every hour counts. 0: off until occupancy (the
-  // paper's, nfq-paper and Table 1); 2 in nfq's preset and those derived from it.
+  // paper's, nfq-paper and Table 1); 4 in nfq's preset and those derived from it, which learn
+  // when to start within them (learn_warm_up).
   int precondition_hours = 0;
   bool IsWarmUp(LocalSeconds t) const { return occupancy.IsLeadUp(t, precondition_hours); }
+  // A learning controller learns when to start within those hours (control/warm_up.h,
+  // WarmUpLeadSeconds): later when the rooms were already at the rule's target on arrival,
+  // earlier when they were short of it. False: it runs all precondition_hours.
+  bool learn_warm_up = false;
   // A pending transition older than this many periods is dropped rather than learned from
   // (the observation that would close it is missing).
   int max_transition_gap_periods = 2;

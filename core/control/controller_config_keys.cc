@@ -89,6 +89,7 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("network_decides", cc.network_decides);
   k.Get("rule_between_decisions", cc.rule_between_decisions);
   k.Get("learn_preference", cc.learn_preference);
+  k.Get("learn_warm_up", cc.learn_warm_up);
   k.Get("retrain_on_terminal", cc.retrain_on_terminal);
   k.Get("terminals_end_episodes", cc.terminals_end_episodes);
   k.Get("comfort_penalty", cc.comfort_penalty);

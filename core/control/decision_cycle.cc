@@ -183,7 +183,7 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   // Before occupancy the heat pump warms the rooms to the set-point the day will start from; no
   // move is chosen and no transition recorded (comfort in an empty room teaches nothing). The
   // schedule says when people come: a sensor that says "away" now cannot.
-  const bool warming = !occupied && config_.IsWarmUp(now);
+  const bool warming = !occupied && InWarmUp(config_, transitions_, preference_, now);
   if (warming) setpoint_c_ = WarmUpSetpoint(config_, transitions_, setpoint_c_);  // and the day starts from it
   Decision d;
   d.setpoint_c = setpoint_c_;

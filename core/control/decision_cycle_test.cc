@@ -126,6 +126,7 @@ TEST(DecisionCycle, TheWeekAndThePresenceSensorSayWhoIsHome) {
   ControllerConfig config = PresetConfig(ControllerVariant::kPmvRule);
   config.occupancy = *WeekSchedule::Parse("mon-fri 07-09 17-23; sat-sun 08-23");
   config.precondition_hours = 2;
+  config.learn_warm_up = false;  // all the hours (WarmUpLead.* test the learnt start)
   Fixture f(config);
   Observation o = Comfortable();
   const auto at = [&](int day, int hour, std::optional<bool> present) {
@@ -151,6 +152,7 @@ TEST(DecisionCycle, TheWeekAndThePresenceSensorSayWhoIsHome) {
 TEST(DecisionCycle, WarmsUpBeforeOccupancyToWhereTheLastMorningSettled) {
   ControllerConfig config = PresetConfig(ControllerVariant::kPmvRule);
   config.precondition_hours = 2;
+  config.learn_warm_up = false;  // all the hours (WarmUpLead.* test the learnt start)
   Fixture f(config);
   Observation cold = Comfortable();
   cold.indoor_c = 18;  // the rule raises the set-point this first morning
@@ -172,7 +174,8 @@ TEST(DecisionCycle, WarmsUpBeforeOccupancyToWhereTheLastMorningSettled) {
   }
   EXPECT_EQ(f.cycle->transitions().size(), learnt) << "a warm-up step was learnt from";
   ControllerConfig off = PresetConfig(ControllerVariant::kPmvRule);
-  EXPECT_EQ(off.precondition_hours, 2) << "the product's default";
+  EXPECT_EQ(off.precondition_hours, 4) << "the product's default";
+  EXPECT_TRUE(off.learn_warm_up) << "the product's default";
   off.precondition_hours = 0;
   EXPECT_EQ(PresetConfig(ControllerVariant::kNfqPaper).precondition_hours, 0) << "the paper's";
   Fixture g(off);

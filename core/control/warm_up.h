@@ -14,4 +14,19 @@ namespace plugtherm::control {
 // `fallback_c` (the current set-point) when the book holds no such morning.
 double WarmUpSetpoint(const ControllerConfig& config, const std::vector<Transition>& book, double fallback_c);
 
+// How long before an occupied period that begins at `start_hour` (of the day) the heat pump
+// starts (learn_warm_up), a multiple of kWarmUpLeadStepS in 0..precondition_hours: half of them
+// for an empty book, then one step longer after each such period whose first hour's mean PMV was
+// short of the rule's target by more than prior_deadband (cold in the heating months, warm in
+// the cooling months), one step shorter after each that passed it. Each start hour learns its
+// own: a home's morning follows a cold night, its evening a day of sun. Replayed over the book,
+// so that a restart finds the same lead.
+inline constexpr int64_t kWarmUpLeadStepS = 1800;
+int64_t WarmUpLeadSeconds(const ControllerConfig& config, const std::vector<Transition>& book, double preference,
+                          int start_hour);
+
+// Whether `now` is in the warm-up before an occupied period: in the precondition_hours before
+// it and, with learn_warm_up, within that period's learnt lead.
+bool InWarmUp(const ControllerConfig& config, const std::vector<Transition>& book, double preference, LocalSeconds now);
+
 }  // namespace plugtherm::control

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <mutex>
+#include <optional>
 
 #include "zone_sim/experiment/parallel.h"
 
@@ -20,9 +21,19 @@ struct Job {
   size_t seed_index;
   int tradeoff_index;  // into CompareOptions::tradeoffs, or -1
   std::string controller;
+  int warm_up_hours = -1;  // a baseline's start time; -1: the controller's config's
   RunResult result;
   Status status;
 };
+
+bool IsBaseline(const std::string& controller) { return controller == "schedule" || controller.rfind("rbc:", 0) == 0; }
+
+// The start times every baseline runs at; the last is nfq's own hours (the normalisers').
+std::vector<int> StartTimes(const CompareOptions& o) {
+  std::vector<int> hours;
+  for (int h = o.best_start_times ? 0 : o.nfq.precondition_hours; h <= o.nfq.precondition_hours; ++h) hours.push_back(h);
+  return hours;
+}
 
 std::vector<Job> PlanJobs(const CompareOptions& o) {
   std::vector<Job> jobs;
@@ -31,12 +42,13 @@ std::vector<Job> PlanJobs(const CompareOptions& o) {
   for (const std::string& c : slow)
     for (Season s : o.seasons)
       for (size_t k = 0; k < o.seeds.size(); ++k)
-        for (size_t t = 0; t < o.tradeoffs.size(); ++t) jobs.push_back({s, k, static_cast<int>(t), c, {}, {}});
+        for (size_t t = 0; t < o.tradeoffs.size(); ++t) jobs.push_back({s, k, static_cast<int>(t), c, -1, {}, {}});
   for (Season s : o.seasons)
-    for (size_t k = 0; k < o.seeds.size(); ++k) {
-      jobs.push_back({s, k, -1, "schedule", {}, {}});
-      for (double c = kFixedFrom; c <= kFixedTo; c += 1) jobs.push_back({s, k, -1, fmt::format("rbc:{:g}", c), {}, {}});
-    }
+    for (size_t k = 0; k < o.seeds.size(); ++k)
+      for (int h : StartTimes(o)) {
+        jobs.push_back({s, k, -1, "schedule", h, {}, {}});
+        for (double c = kFixedFrom; c <= kFixedTo; c += 1) jobs.push_back({s, k, -1, fmt::format("rbc:{:g}", c), h, {}, {}});
+      }
   return jobs;
 }
 
@@ -54,6 +66,7 @@ Status RunJob(const CompareOptions& o, Job& j) {
   r.config = o.ConfigFor(j.controller);
   r.config.tradeoff = j.tradeoff_index >= 0 ? o.tradeoffs[static_cast<size_t>(j.tradeoff_index)] : 0.5;
   r.config.seed = r.seed;
+  if (j.warm_up_hours >= 0) r.config.precondition_hours = j.warm_up_hours;
   r.record_trajectory = true;
   auto result = RunSeason(r);
   if (!result.ok()) return result.status();
@@ -73,22 +86,26 @@ Spread MakeSpread(std::vector<double> values) {
   return s;
 }
 
-// The runs of one season, looked up by controller, seed and trade-off.
+// The runs of one season, looked up by controller, seed, trade-off and (a baseline's) start
+// time: -1 is nfq's hours.
 class SeasonRuns {
  public:
-  SeasonRuns(const std::vector<Job>& jobs, Season s) {
+  SeasonRuns(const std::vector<Job>& jobs, Season s, int nfq_hours) : nfq_hours_(nfq_hours) {
     for (const Job& j : jobs)
       if (j.season == s) runs_.push_back(&j);
   }
-  const RunResult& Get(const std::string& controller, size_t seed, int tradeoff) const {
+  const RunResult& Get(const std::string& controller, size_t seed, int tradeoff, int hours = -1) const {
+    const int want = hours >= 0 ? hours : nfq_hours_;
     for (const Job* j : runs_)
-      if (j->controller == controller && j->seed_index == seed && (j->tradeoff_index == tradeoff || j->tradeoff_index < 0))
+      if (j->controller == controller && j->seed_index == seed && (j->tradeoff_index == tradeoff || j->tradeoff_index < 0) &&
+          (j->warm_up_hours < 0 || j->warm_up_hours == want))
         return j->result;
     return empty_;
   }
 
  private:
   std::vector<const Job*> runs_;
+  int nfq_hours_;
   RunResult empty_;
 };
 
@@ -115,12 +132,12 @@ SeedNorms NormsOf(const SeasonRuns& runs, size_t seed, int first_days, bool bill
 }
 
 ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std::vector<SeedNorms>& norms,
-                      const std::string& controller, int t) {
+                      const std::string& controller, int t, int hours = -1) {
   const double tr = o.tradeoffs[static_cast<size_t>(t)];
   const bool billed = o.tariff != nullptr;
   std::vector<double> j, fj, e, cost, p, over, changes, reversals, retrains, learnt, network;
   for (size_t k = 0; k < o.seeds.size(); ++k) {
-    const RunResult& r = runs.Get(controller, k, t);
+    const RunResult& r = runs.Get(controller, k, t, hours);
     j.push_back(Objective(tr, EnergyTerm(r.total.energy_kwh, r.total.cost_eur, billed), r.total.mean_abs_pmv, norms[k].season));
     const Window w = FirstDays(r, o.first_days);
     fj.push_back(Objective(tr, EnergyTerm(w.energy_kwh, w.cost_eur, billed), w.mean_abs_pmv, norms[k].first_days));
@@ -138,6 +155,7 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
   }
   ControllerRow row;
   row.controller = controller;
+  if (IsBaseline(controller)) row.warm_up_hours = hours >= 0 ? hours : o.nfq.precondition_hours;
   row.j = MakeSpread(j);
   row.first_days_j = MakeSpread(fj);
   row.energy_kwh = MakeSpread(e);
@@ -161,8 +179,22 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
   return row;
 }
 
+// A baseline's row at its best start time in the cell: the lowest J among the admissible ones,
+// or among all when none is.
+ControllerRow BestStartRow(const CompareOptions& o, const SeasonRuns& runs, const std::vector<SeedNorms>& norms,
+                           const std::string& controller, int t) {
+  std::optional<ControllerRow> best;
+  for (int h : StartTimes(o)) {
+    ControllerRow row = MakeRow(o, runs, norms, controller, t, h);
+    const bool better = !best || (row.admissible && !best->admissible) ||
+                        (row.admissible == best->admissible && row.j.mean < best->j.mean);
+    if (better) best = std::move(row);
+  }
+  return *best;
+}
+
 CompareCell MakeCell(const CompareOptions& o, const std::vector<Job>& jobs, Season s, int t) {
-  const SeasonRuns runs(jobs, s);
+  const SeasonRuns runs(jobs, s, o.nfq.precondition_hours);
   std::vector<SeedNorms> norms;
   for (size_t k = 0; k < o.seeds.size(); ++k) norms.push_back(NormsOf(runs, k, o.first_days, o.tariff != nullptr));
   CompareCell cell;
@@ -173,12 +205,13 @@ CompareCell MakeCell(const CompareOptions& o, const std::vector<Job>& jobs, Seas
   names.emplace_back("schedule");
   names.emplace_back("oracle");
   for (const std::string& c : o.learning) names.push_back(c);
-  for (const std::string& n : names) cell.rows.push_back(MakeRow(o, runs, norms, n, t));
+  for (const std::string& n : names)
+    cell.rows.push_back(IsBaseline(n) ? BestStartRow(o, runs, norms, n, t) : MakeRow(o, runs, norms, n, t));
   cell.best_fixed_j = std::numeric_limits<double>::infinity();
   for (const ControllerRow& r : cell.rows) {
     if (r.controller.rfind("rbc:", 0) == 0 && r.admissible && r.j.mean < cell.best_fixed_j) {
       cell.best_fixed_j = r.j.mean;
-      cell.best_fixed = r.controller;
+      cell.best_fixed = r.Label();
     }
   }
   if (cell.best_fixed.empty()) cell.best_fixed_j = NAN;
@@ -192,6 +225,10 @@ CompareCell MakeCell(const CompareOptions& o, const std::vector<Job>& jobs, Seas
 }
 
 }  // namespace
+
+std::string ControllerRow::Label() const {
+  return warm_up_hours >= 0 ? fmt::format("{} ({} h)", controller, warm_up_hours) : controller;
+}
 
 const ControllerRow* CompareCell::Find(const std::string& controller) const {
   for (const ControllerRow& r : rows)

@@ -33,6 +33,10 @@ struct CompareOptions {
     const auto v = control::ParseControllerVariant(controller);
     return v.ok() && control::IsDerivedFromNfq(*v) ? control::DeriveFromNfq(*v, nfq) : nfq;
   }
+  // The fixed set-points and the schedule run at every start time, 0..nfq.precondition_hours
+  // hours of warm-up, and each row shows its best in hindsight, as a user sets a start time; the
+  // normalisers stay those of the fixed set-points at nfq's hours. False: nfq's hours only.
+  bool best_start_times = true;
   int days = 0;                     // 0: whole seasons
   int first_days = 7;               // the "first week" window
   int threads = 2;
@@ -54,13 +58,18 @@ struct ControllerRow {
   double energy_savings_pct = 0, comfort_savings_pct = 0;  // of the means, against the RBC mean
   double oracle_share = 0;                                  // (1 - J) / (1 - J_oracle), of the means
   bool admissible = false;  // mean share of |PMV| > 0.75 at most 5 %
+  // The fixed set-points and the schedule: the hours of warm-up of this row (its best in the
+  // cell with CompareOptions::best_start_times). -1: a learning controller or the oracle.
+  int warm_up_hours = -1;
+  // "rbc:22 (3 h)": the controller and, for a baseline, its start time.
+  std::string Label() const;
 };
 
 struct CompareCell {
   Season season = Season::kWinter;
   double tradeoff = 0;
   std::vector<ControllerRow> rows;
-  std::string best_fixed;  // the admissible fixed set-point with the lowest mean J ("" if none)
+  std::string best_fixed;  // the admissible fixed set-point (Label()) with the lowest mean J ("" if none)
   double best_fixed_j = 0, schedule_j = 0, oracle_j = 0;
   const ControllerRow* Find(const std::string& controller) const;
 };

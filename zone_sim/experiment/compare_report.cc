@@ -19,6 +19,7 @@ nlohmann::json ToJson(const Spread& s) {
 
 nlohmann::json ToJson(const ControllerRow& r) {
   return {{"controller", r.controller},
+          {"warm_up_hours", r.warm_up_hours >= 0 ? nlohmann::json(r.warm_up_hours) : nlohmann::json(nullptr)},
           {"j", ToJson(r.j)},
           {"first_week_j", ToJson(r.first_days_j)},
           {"energy_kwh", ToJson(r.energy_kwh)},
@@ -59,7 +60,9 @@ nlohmann::json CompareToJson(const CompareResult& r) {
 }
 
 std::string CompareToMarkdown(const CompareResult& r) {
-  std::string out = fmt::format("Seeds {}; J = tr E/E_rbc + (1-tr) P/P_rbc (lower is better); mean (min..max) over seeds.\n",
+  std::string out = fmt::format("Seeds {}; J = tr E/E_rbc + (1-tr) P/P_rbc (lower is better); mean (min..max) over seeds. "
+                                "The fixed set-points and the schedule each at its best start time in the cell (hours of "
+                                "warm-up before occupancy, in brackets).\n",
                                 fmt::join(r.seeds, ", "));
   for (const CompareCell& c : r.cells) {
     out += fmt::format("\n### {} tr={:g}: best admissible fixed {} J {}, schedule {}, oracle {}\n\n",
@@ -71,7 +74,7 @@ std::string CompareToMarkdown(const CompareResult& r) {
     const ControllerRow* rule = c.Find("pmv-rule");
     for (const ControllerRow& row : c.rows) {
       const bool learning = row.learnt_share.max > 0;
-      out += fmt::format("| {} | {} ({}..{}) | {} | {} | {} | {} | {} | {} % | {} | {} | {} % | {} |\n", row.controller,
+      out += fmt::format("| {} | {} ({}..{}) | {} | {} | {} | {} | {} | {} % | {} | {} | {} % | {} |\n", row.Label(),
                          FormatFinite(row.j.mean, "{:.3f}"), FormatFinite(row.j.min, "{:.3f}"), FormatFinite(row.j.max, "{:.3f}"),
                          FormatFinite(row.j.mean / c.best_fixed_j, "{:.3f}"),
                          FormatFinite(rule ? row.j.mean / rule->j.mean : NAN, "{:.3f}"), FormatFinite(row.first_days_j.mean, "{:.3f}"),

@@ -215,6 +215,26 @@ TEST(SeasonRun, TheShippedDefaultLearnsBeyondItsRule) {
   EXPECT_EQ(unlearned.total.energy_kwh, rule.total.energy_kwh);
 }
 
+// Three winter weeks of the home: the shipped default learns when to start warming, so it uses
+// less energy than the same configuration running all its precondition_hours, and is no less
+// comfortable, whatever the trade-off.
+TEST(SeasonRun, TheDefaultLearnsWhenToWarmUp) {
+  auto home = building::LoadBuildingSpec(kData + "/buildings/athens_home.toml");
+  ASSERT_TRUE(home.ok()) << home.status().ToString();
+  for (double tradeoff : {0.0, 1.0}) {
+    control::ControllerConfig config = control::PresetConfig(control::ControllerVariant::kNfq);
+    ASSERT_TRUE(config.learn_warm_up);
+    config.tradeoff = tradeoff;
+    RunOptions o = AthensWinter(21, "nfq", config);
+    o.building = &*home;
+    const RunResult learnt = experiment::Run(o);
+    o.config.learn_warm_up = false;
+    const RunResult all_hours = experiment::Run(o);
+    EXPECT_LT(learnt.total.energy_kwh, 0.95 * all_hours.total.energy_kwh) << "tr " << tradeoff;
+    EXPECT_LE(learnt.total.mean_abs_pmv, all_hours.total.mean_abs_pmv + 0.005) << "tr " << tradeoff;
+  }
+}
+
 // Eight winter weeks with an occupant who likes it cooler than neutral (PMV -0.4) and turns the
 // dial when uncomfortable: the shipped default learns from their changes, so by weeks 7-8 they
 // have stopped, and they are more comfortable on their own scale than with the same controller
