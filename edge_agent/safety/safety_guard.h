@@ -11,13 +11,14 @@
 #include <string>
 
 #include "core/control/decision_cycle.h"
+#include "core/control/frost_protection.h"
 #include "core/util/clock.h"
 
 namespace plugtherm::edge {
 
 struct SafetyConfig {
   double stale_fallback_minutes = 30;  // [safety] stale_fallback_minutes, 1..1440
-  double frost_protection_c = 7;       // [safety] frost_protection_c, 5..15
+  double frost_protection_c = control::kDefaultFrostProtectionC;  // [safety] frost_protection_c, 5..15
 };
 
 class SafetyGuard {

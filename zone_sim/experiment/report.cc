@@ -20,7 +20,10 @@ nlohmann::json ToJson(const Kpis& k) {
           {"msatd", k.msatd},
           {"network_decisions", k.network_decisions},
           {"network_departures", k.network_departures},
-          {"model_decisions", k.model_decisions}};
+          {"model_decisions", k.model_decisions},
+          // Results never hold NaN: null when the run had no unoccupied step.
+          {"min_indoor_unoccupied_c", std::isfinite(k.min_indoor_unoccupied_c) ? nlohmann::json(k.min_indoor_unoccupied_c)
+                                                                                : nlohmann::json(nullptr)}};
 }
 
 nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {

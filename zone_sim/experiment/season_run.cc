@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "core/control/frost_protection.h"
 #include "core/util/random.h"
 #include "core/util/range_check.h"
 #include "zone_sim/experiment/season_loop.h"
@@ -92,6 +93,7 @@ Kpis Total(const std::vector<ZoneRun>& zones, const building::BuildingSpec& b) {
     t.network_decisions += z.kpis.network_decisions;
     t.network_departures += z.kpis.network_departures;
     t.model_decisions += z.kpis.model_decisions;
+    t.min_indoor_unoccupied_c = std::fmin(t.min_indoor_unoccupied_c, z.kpis.min_indoor_unoccupied_c);
     pmv += z.abs_pmv_sum;
     o5 += static_cast<double>(z.over_05);
     o75 += static_cast<double>(z.over_075);
@@ -211,6 +213,9 @@ class SeasonZones final : public SteppedZones {
     } else {
       cmd = z.controller->Collect();
       if (Status st = host_.status(); !st.ok()) return st;
+      // An idle zone is held at the frost limit: the ideal load heats exactly what keeps it there.
+      const bool idle = std::isinf(cmd.hvac.heating_setpoint_c) && std::isinf(cmd.hvac.cooling_setpoint_c);
+      if (idle) cmd.hvac.heating_setpoint_c = control::kDefaultFrostProtectionC;
     }
     const zone::ZoneStepResult r = z.zone.Step(d, kStepSeconds, cmd.hvac, z.people[static_cast<size_t>(s)], Coupling(i, s));
     air_[(s + 1) % 2][i] = z.zone.air_c();
@@ -222,6 +227,7 @@ class SeasonZones final : public SteppedZones {
     z.kpis.cost_eur += cost_eur;
     if (std::isfinite(cmd.setpoint_c)) z.last_setpoint_c = cmd.setpoint_c;
     if (occupied) AccumulateComfort(z, r, *o_.building, config_.comfort, civil.month, o_.season == Season::kSummer);
+    if (!occupied) z.kpis.min_indoor_unoccupied_c = std::fmin(z.kpis.min_indoor_unoccupied_c, r.air_c);  // fmin skips NaN
     if (occupied && control::IsNetworkSource(cmd.source)) ++z.kpis.network_decisions;
     if (occupied && cmd.source == control::SetpointSource::kNetwork) ++z.kpis.network_departures;
     if (occupied && cmd.source == control::SetpointSource::kModel) ++z.kpis.model_decisions;

@@ -67,6 +67,9 @@ struct Kpis {
   int64_t network_departures = 0;
   // Occupied steps decided by the rule on its learnt response model's prediction.
   int64_t model_decisions = 0;
+  // The coldest room air while unoccupied (NaN: no such step): an idle zone is heated to the
+  // frost limit (control::kDefaultFrostProtectionC), its energy counted.
+  double min_indoor_unoccupied_c = NAN;
 };
 
 struct TrajectoryPoint {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "zone_sim/weather/epw.h"
+#include "core/control/frost_protection.h"
 
 namespace plugtherm::sim::experiment {
 namespace {
@@ -153,6 +154,34 @@ TEST(SeasonRun, TheBuildingsWeekIsEveryonesSchedule) {
     EXPECT_EQ(weekday_noon_kwh, 0) << controller << ": ran while the home was empty";
     EXPECT_GT(weekend_noon_kwh, 0) << controller << ": did not run while the home was full";
   }
+}
+
+// The light BESTEST zone in a Denver winter loses 6 K in ten minutes once the heat stops: frost
+// protection holds every unoccupied hour at the limit, and its energy is counted.
+TEST(SeasonRun, AnEmptyHouseIsKeptFromFreezing) {
+  auto light = building::LoadBuildingSpec(kData + "/buildings/bestest600.toml");
+  auto denver = weather::ReadEpw(kData + "/weather/725650TYCST.epw");
+  ASSERT_TRUE(light.ok() && denver.ok());
+  const weather::WeatherSeries weather(std::move(denver).value());
+  RunOptions o;
+  o.building = &*light;
+  o.weather = &weather;
+  o.days = 7;
+  o.controller = *controllers::ParseControllerSpec("schedule");
+  o.record_trajectory = true;
+  auto r = RunSeason(o);
+  ASSERT_TRUE(r.ok()) << r.status().ToString();
+  EXPECT_GE(r->total.min_indoor_unoccupied_c, control::kDefaultFrostProtectionC - 1e-9);
+  EXPECT_LT(r->total.min_indoor_unoccupied_c, control::kDefaultFrostProtectionC + 0.5) << "it never came near: the test shows nothing";
+  double frost_kwh = 0;
+  for (const TrajectoryPoint& p : r->trajectory)
+    if (p.source == control::SetpointSource::kUnoccupied) frost_kwh += p.energy_kwh;
+  EXPECT_GT(frost_kwh, 1.0);
+  EXPECT_NEAR(r->total.energy_kwh, [&] {
+    double all = 0;
+    for (const TrajectoryPoint& p : r->trajectory) all += p.energy_kwh;
+    return all;
+  }(), 1e-6);
 }
 
 TEST(SeasonRun, CountsOccupiedStepsOfTheSeason) {
