@@ -74,8 +74,8 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.network_decides = false;
   c.learn_preference = true;
   // Rooms warm when people arrive, as owners of Nest or ecobee expect, and when to start within
-  // these hours is learnt per period (README "A real home's control problem": a fixed 2 hours
-  // lost to it in 11 of 12 cells of the office and the home, and tied in the 12th).
+  // these hours is learnt per period (README "A real home's control problem": against a fixed
+  // 2 hours it won 9 of 12 cells of the office and the home, tied 2 and lost 1 % in one).
   c.precondition_hours = 4;
   c.learn_warm_up = true;
   return c;
