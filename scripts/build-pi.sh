@@ -18,9 +18,10 @@ SYSROOT=$CACHE/sysroot
 BUILD_DIR=${BUILD_DIR:-build-armel}
 NICE=(nice -n 19)
 
-# mmdebstrap and lintian: scripts/test-deb-pi.sh's armel root and package checks.
+# mmdebstrap and lintian: scripts/test-deb-pi.sh's armel root and package checks; mmdebstrap
+# needs arch-test for a foreign architecture ("install arch-test for foreign architecture support").
 HOST_PACKAGES=(g++-arm-linux-gnueabi binutils-arm-linux-gnueabi qemu-user-static dpkg-dev
-  cmake ninja-build pkg-config fastddsgen mmdebstrap lintian)
+  cmake ninja-build pkg-config fastddsgen mmdebstrap arch-test lintian)
 # Asked for by name; apt adds their dependencies (libc6, libstdc++6, libssl3, libtinyxml2-9,
 # libfoonathan-memory0.7.2, libasio-dev, libtinfo6 ...). The C and C++ headers and crt files come
 # from the cross compiler's own packages (libc6-dev-armel-cross, libstdc++-12-dev-armel-cross).
