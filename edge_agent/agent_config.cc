@@ -262,6 +262,16 @@ Status ReadHomeKeys(const toml::table& top, TomlKeys& k, const std::string& path
     if (!IsPlainTopic(h.presence.topic)) pk.Refuse("topic", "a topic without wildcards");
     if (Status s = pk.Finish(); !s.ok()) return s;
   }
+  if (const toml::table* t = SubTable(top, k, "price")) {
+    TomlKeys pk(*t, path, "price");
+    pk.String("topic", h.price.topic, true);
+    pk.String("field", h.price.field);
+    pk.String("today_field", h.price.today_field);
+    pk.String("tomorrow_field", h.price.tomorrow_field);
+    pk.Number("max_age_s", h.price.max_age_s, 0, 30 * 86400.0);
+    if (!IsPlainTopic(h.price.topic)) pk.Refuse("topic", "a topic without wildcards");
+    if (Status s = pk.Finish(); !s.ok()) return s;
+  }
   return Status::Ok();
 }
 
@@ -275,6 +285,7 @@ Status ValidateHomeConfig(const HomeConfig& h) {
   if (h.home_assistant && !mqtt) return Status::InvalidArgument("edge: [home_assistant] needs [mqtt] url");
   if (!h.device.running_topic.empty() && !mqtt) return Status::InvalidArgument("edge: [device] running_topic needs [mqtt] url");
   if (!h.presence.topic.empty() && !mqtt) return Status::InvalidArgument("edge: [presence] topic needs [mqtt] url");
+  if (!h.price.topic.empty() && !mqtt) return Status::InvalidArgument("edge: [price] topic needs [mqtt] url");
   return Status::Ok();
 }
 

@@ -13,13 +13,14 @@
 #include "edge_agent/safety/safety_guard.h"
 #include "edge_agent/sources/running_state.h"
 #include "edge_agent/sources/presence.h"
+#include "edge_agent/sources/price.h"
 #include "edge_agent/sources/source_config.h"
 
 namespace plugtherm::edge {
 
 // ---- The agent in a real home: sensors, outputs, Home Assistant over MQTT ----------------
 // Tables [mqtt], [readings] (and [readings.<reading>]), [setpoint.mqtt], [setpoint.exec],
-// [home_assistant], [safety], [device], [presence]; all optional: without them the agent hears and drives DDS only.
+// [home_assistant], [safety], [device], [presence], [price]; all optional: without them the agent hears and drives DDS only.
 struct MqttConfig {
   std::string url;            // "mqtt://host:port" or "mqtts://host:port" (TLS); empty: no MQTT
   std::string client_id;      // empty: plugtherm-<zone_id>
@@ -46,6 +47,7 @@ struct HomeConfig {
   SafetyConfig safety;            // [safety]
   DeviceConfig device;            // [device]: what the device reports of itself
   PresenceConfig presence;        // [presence]: whether anyone is home (wins over the schedule)
+  PriceConfig price;              // [price]: the electricity price now and ahead (reported, billed)
 };
 
 enum class TrainerMode { kEmbedded, kRemote };

@@ -98,6 +98,7 @@ TEST(AgentConfig, TheHomeExampleLoadsAndValidates) {
   EXPECT_EQ(c.home.safety.stale_fallback_minutes, 30);
   EXPECT_EQ(c.home.safety.frost_protection_c, 7);
   EXPECT_EQ(c.home.presence.topic, "homeassistant/person/alice/state");
+  EXPECT_EQ(c.home.price.topic, "homeassistant/sensor/nordpool_kwh_be_eur_3_10_021/state");
   EXPECT_EQ(c.controller.occupancy.ToString(), "mon-fri 06-09 17-23; sat-sun 08-23");
 }
 
@@ -132,6 +133,9 @@ TEST(AgentConfig, HomeValuesAreCheckedAndNamed) {
       {"[presence]\ntopic = \"homeassistant/person/+/state\"\n", "presence.topic must be a topic without wildcards"},
       {"[presence]\ntopic = \"p\"\nmax_age_s = -5\n", "presence.max_age_s = -5 is outside"},
       {"[presence]\ntopic = \"p\"\nwho = \"alice\"\n", "unknown key presence.who"},
+      {"[price]\nfield = \"state\"\n", "price.topic is required"},
+      {"[price]\ntopic = \"nordpool/#\"\n", "price.topic must be a topic without wildcards"},
+      {"[price]\ntopic = \"p\"\nmax_age_s = -1\n", "price.max_age_s = -1 is outside"},
   };
   for (const auto& [text, expected] : cases) {
     AgentConfig c;

@@ -80,6 +80,7 @@ Result<std::unique_ptr<HomeLink>> HomeLink::Create(const AgentConfig& config, Lo
     if (!h.zone_state_topic.empty()) (void)link->client_->Subscribe(h.zone_state_topic);
     if (!h.device.running_topic.empty()) (void)link->client_->Subscribe(h.device.running_topic);
     if (!h.presence.topic.empty()) (void)link->client_->Subscribe(h.presence.topic);
+    if (!h.price.topic.empty()) (void)link->client_->Subscribe(h.price.topic);
     if (h.home_assistant)
       for (const std::string* t : {&link->topics_.mode_set, &link->topics_.target_set, &link->topics_.preset_set})
         (void)link->client_->Subscribe(*t);
@@ -187,6 +188,12 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
       Refuse(e.topic, s);
     }
   }
+  if (e.topic == config_.home.price.topic) {
+    if (Status s = price_.Offer(e.payload, config_.home.price, local_now); !s.ok()) {
+      ++rejected_payloads_;
+      Refuse(e.topic, s);
+    }
+  }
   if (Status s = readings_.Offer(e.topic, e.payload, wall_s); !s.ok()) {
     ++rejected_payloads_;
     Refuse(e.topic, s);
@@ -287,6 +294,9 @@ control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control:
   // here, timed by the clock FillReadings used for this step.
   control::Observation obs = measured;
   if (!config_.home.presence.topic.empty()) obs.present = presence_.At(device_now_s_, config_.home.presence.max_age_s);
+  // The step just ended is billed at the price now (a price changes on the hour, a step is 10 min).
+  const std::optional<double> price = price_.Now(local_now, config_.home.price.max_age_s);
+  if (price && std::isfinite(obs.energy_kwh)) cost_eur_ += obs.energy_kwh * *price;
   if (manual_c_ && local_now >= manual_until_) {
     log_(fmt::format("manual target {:.1f} C ended; learning resumes", *manual_c_));
     manual_c_.reset();
@@ -341,6 +351,9 @@ void HomeLink::Publish(const control::Decision& d, const msg::AgentStatus& s) {
                       {"pmv", Num(s.pmv())},
                       {"setpoint_c", Num(s.setpoint_c())},
                       {"hvac_on", d.hvac_on},
+                      {"price_eur_kwh", Num(price_.Now(last_local_, config_.home.price.max_age_s).value_or(NAN))},
+                      {"prices_ahead_eur_kwh", price_.Ahead(last_local_)},
+                      {"cost_eur", cost_eur_},
                       {"source", control::ToString(d.source)},
                       {"mode", ToString(mode_)},
                       {"preset", PresetName(tradeoff_)},

@@ -89,6 +89,8 @@ class HomeLink {
   SafetyGuard safety_;
   RunningState device_;
   PresenceState presence_;
+  PriceState price_;
+  double cost_eur_ = 0;  // the energy of every step at its price, since the agent started
   double device_now_s_ = 0;  // the clock of a device report that carries no time of its own
   bool metered_ = false;  // an energy reading is configured
   std::unique_ptr<mqtt::Client> client_;

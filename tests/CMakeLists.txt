@@ -143,7 +143,7 @@ gtest_discover_tests(plugtherm-security-tests DISCOVERY_TIMEOUT 60 PROPERTIES RU
 add_executable(plugtherm-crossarch crossarch/crossarch_tool.cc)
 target_link_libraries(plugtherm-crossarch PRIVATE plugtherm_core)
 
-add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc ../edge_agent/sources/reading_set_test.cc ../edge_agent/sources/running_state_test.cc ../edge_agent/sources/presence_test.cc
+add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc ../edge_agent/sources/reading_set_test.cc ../edge_agent/sources/running_state_test.cc ../edge_agent/sources/presence_test.cc ../edge_agent/sources/price_test.cc
   ../edge_agent/outputs/setpoint_sink_test.cc ../edge_agent/home_assistant/commands_test.cc
   ../edge_agent/home_assistant/user_settings_test.cc ../edge_agent/home_assistant/hvac_action_test.cc ../edge_agent/safety/safety_guard_test.cc ../core/dds/conversions_test.cc ../core/dds/topics_test.cc)
 target_link_libraries(plugtherm-edge-tests PRIVATE plugtherm_edge GTest::gtest_main)

@@ -409,6 +409,33 @@ TEST_F(HomeMqtt, APresenceSensorWinsOverTheSchedule) {
   ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["hvac_on"] == true; }).is_null()) << Log();
 }
 
+// A Nord Pool price sensor through mqtt_statestream: the state says the price now and the hours
+// ahead, and the heat pump's energy (from its running time here) is billed at it; a price in
+// EUR/MWh by mistake is refused and changes nothing.
+TEST_F(HomeMqtt, ThePriceSensorBillsTheEnergy) {
+  StartAgent(4,
+             "[device]\nrunning_topic = \"test/trv\"\nrunning_field = \"running_state\"\nrated_power_w = 3600\n"
+             "[price]\ntopic = \"homeassistant/sensor/nordpool/state\"\nfield = \"state\"\ntoday_field = \"today\"\n"
+             "tomorrow_field = \"tomorrow\"\n");
+  std::string today = "[";
+  for (int h = 0; h < 24; ++h) today += (h ? ", " : "") + std::to_string(0.2 + 0.01 * h);
+  today += "]";
+  ha_->Publish("homeassistant/sensor/nordpool/state", R"({"state": 0.31, "today": )" + today + R"(, "tomorrow": null})", true);
+  ha_->Publish("test/trv", R"({"running_state": "heat"})", true);
+  json state;
+  for (int i = 0; i < 20 && state.is_null(); ++i) {
+    OutdoorReports();
+    state = ha_->WaitState([](const json& j) { return j["price_eur_kwh"] == 0.31 && j["cost_eur"].get<double>() > 0; }, 1);
+  }
+  ASSERT_FALSE(state.is_null()) << Log();
+  EXPECT_FALSE(state["prices_ahead_eur_kwh"].empty()) << state.dump();
+  EXPECT_LE(state["prices_ahead_eur_kwh"].size(), 24u);
+  ha_->Publish("homeassistant/sensor/nordpool/state", R"({"state": 310.0})", true);
+  ASSERT_FALSE(ha_->WaitState([](const json& j) { return j["rejected_payloads"] == 1; }).is_null()) << Log();
+  EXPECT_EQ(json::parse(ha_->Last(Topic("/state")))["price_eur_kwh"], 0.31);
+  EXPECT_NE(Log().find("is not a price in -10..10 EUR/kWh"), std::string::npos) << Log();
+}
+
 // A person's mode and preset survive a kill -9: the restarted agent keeps a device that was
 // switched off, off.
 TEST_F(HomeMqtt, ARestartKeepsWhatThePersonSet) {
