@@ -43,9 +43,14 @@ std::vector<std::string_view> Words(std::string_view text) {
   return words;
 }
 
-std::optional<int> DayIndex(std::string_view word) {
+std::string Lower(std::string_view word) {
   std::string lower(word);
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower;
+}
+
+std::optional<int> DayIndex(std::string_view word) {
+  const std::string lower = Lower(word);
   for (int d = 0; d < 7; ++d)
     if (lower == kDayNames[d]) return d;
   return std::nullopt;
@@ -53,7 +58,7 @@ std::optional<int> DayIndex(std::string_view word) {
 
 // "mon", "mon-fri", "sat,sun", "daily": a bit per day.
 Result<uint8_t> ParseDays(std::string_view word) {
-  if (word == "daily") return uint8_t{0x7f};
+  if (Lower(word) == "daily") return uint8_t{0x7f};
   uint8_t days = 0;
   for (std::string_view item : Split(word, ',')) {
     const std::vector<std::string_view> ends = Split(item, '-');

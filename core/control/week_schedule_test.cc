@@ -33,6 +33,7 @@ TEST(WeekSchedule, TextRoundTrips) {
   EXPECT_EQ(Home().ToString(), "mon-fri 07-09 17-23; sat-sun 08-23");
   EXPECT_EQ(WeekSchedule::EveryDay(6, 21).ToString(), "daily 06-21");
   EXPECT_EQ(*WeekSchedule::Parse("daily 06-21"), WeekSchedule::EveryDay(6, 21));
+  EXPECT_EQ(*WeekSchedule::Parse("Daily 06-21"), WeekSchedule::EveryDay(6, 21)) << "any case";
   EXPECT_EQ(*WeekSchedule::Parse(Home().ToString()), Home());
   // A range may wrap the week's end; later entries add hours.
   auto wrap = WeekSchedule::Parse("fri-mon 10-12; mon 12-13 00-24");
