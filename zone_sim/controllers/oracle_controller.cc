@@ -37,7 +37,7 @@ void OracleController::SeedScaler(const StepContext& ctx) {
   const auto& steps = ctx.drivers->steps;
   for (size_t i = static_cast<size_t>(ctx.step); i < steps.size(); ++i) {
     const bool occ = Occupied(steps[i].seconds_of_year);
-    const auto cmd = occ ? zone::HvacCommand::Deadband(kScheduleHeatBelowC, kScheduleCoolAboveC) : zone::HvacCommand::Off();
+    const auto cmd = occ ? zone::HvacCommand::Deadband(kScheduleHeatBelowC, kScheduleCoolAboveC) : zone::HvacCommand::FrostProtected();
     const auto r = z.Step(steps[i], ctx.drivers->dt_s, cmd, (*ctx.people)[i]);
     if (occ) cost_.Observe(r.electricity_kwh, AbsPmv(r, steps[i].seconds_of_year + ctx.drivers->dt_s));
   }
@@ -54,10 +54,11 @@ OracleController::Path OracleController::Simulate(const StepContext& ctx, const 
     const bool warm = WarmUp(steps[i].seconds_of_year);
     if (occ || warm) setpoint = config_.bounds.Clamp(move(z, steps[i], setpoint));
     if (std::isnan(first)) first = setpoint;
-    const auto cmd = occ || warm ? zone::HvacCommand::Setpoint(setpoint) : zone::HvacCommand::Off();
+    // As the plant: an unoccupied step outside warm-up is held at the frost limit, its energy costed.
+    const auto cmd = occ || warm ? zone::HvacCommand::Setpoint(setpoint) : zone::HvacCommand::FrostProtected();
     const auto r = z.Step(steps[i], ctx.drivers->dt_s, cmd, (*ctx.people)[i]);
     if (occ) total += cost_.Cost(r.electricity_kwh, AbsPmv(r, steps[i].seconds_of_year + ctx.drivers->dt_s));
-    if (warm) total += cost_.EnergyCost(r.electricity_kwh);
+    else total += cost_.EnergyCost(r.electricity_kwh);
   }
   return {total, first};
 }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <fmt/format.h>
 
-#include "core/control/frost_protection.h"
 #include "core/util/random.h"
 #include "core/util/range_check.h"
 #include "zone_sim/experiment/season_loop.h"
@@ -209,13 +208,11 @@ class SeasonZones final : public SteppedZones {
     const bool warmup = s < timeline_.warmup_steps;
     controllers::ControllerCommand cmd;
     if (warmup) {
-      cmd.hvac = occupied ? zone::HvacCommand::Deadband(kWarmupHeatBelowC, kWarmupCoolAboveC) : zone::HvacCommand::Off();
+      cmd.hvac = occupied ? zone::HvacCommand::Deadband(kWarmupHeatBelowC, kWarmupCoolAboveC) : zone::HvacCommand::FrostProtected();
     } else {
       cmd = z.controller->Collect();
       if (Status st = host_.status(); !st.ok()) return st;
-      // An idle zone is held at the frost limit: the ideal load heats exactly what keeps it there.
-      const bool idle = std::isinf(cmd.hvac.heating_setpoint_c) && std::isinf(cmd.hvac.cooling_setpoint_c);
-      if (idle) cmd.hvac.heating_setpoint_c = control::kDefaultFrostProtectionC;
+      if (cmd.hvac.idle()) cmd.hvac = zone::HvacCommand::FrostProtected();
     }
     const zone::ZoneStepResult r = z.zone.Step(d, kStepSeconds, cmd.hvac, z.people[static_cast<size_t>(s)], Coupling(i, s));
     air_[(s + 1) % 2][i] = z.zone.air_c();

@@ -3,8 +3,10 @@
 // pump whose electricity follows its COP at the current outdoor temperature.
 #pragma once
 
+#include <cmath>
 #include <limits>
 
+#include "core/control/frost_protection.h"
 #include "zone_sim/building/building_spec.h"
 #include "zone_sim/thermal/iso13790_zone.h"
 #include "zone_sim/zone/drivers.h"
@@ -17,6 +19,10 @@ struct HvacCommand {
   double heating_setpoint_c = -std::numeric_limits<double>::infinity();
   double cooling_setpoint_c = std::numeric_limits<double>::infinity();
   static HvacCommand Off() { return {}; }
+  // An idle zone: off, but held at the frost limit (control/frost_protection.h), as every
+  // unoccupied hour is in the simulator; the ideal load heats just what keeps it there.
+  static HvacCommand FrostProtected() { return {control::kDefaultFrostProtectionC, std::numeric_limits<double>::infinity()}; }
+  bool idle() const { return std::isinf(heating_setpoint_c) && std::isinf(cooling_setpoint_c); }
   static HvacCommand Setpoint(double c) { return {c, c}; }
   static HvacCommand Deadband(double heat_below_c, double cool_above_c) { return {heat_below_c, cool_above_c}; }
 };
