@@ -181,9 +181,7 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
     }
   }
   if (e.topic == config_.home.presence.topic) {
-    // Timed like a device report: by the house's clock in a simulated house.
-    const double at_s = StatesOverMqtt() ? device_now_s_ : static_cast<double>(wall_s);
-    if (Status s = presence_.Offer(e.payload, config_.home.presence.field, at_s); !s.ok()) {
+    if (Status s = presence_.Offer(e.payload, config_.home.presence.field, ReportClockS(wall_s)); !s.ok()) {
       ++rejected_payloads_;
       Refuse(e.topic, s);
     }
@@ -238,8 +236,8 @@ void HomeLink::OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds loca
 
 Status HomeLink::OfferDeviceReport(const std::string& payload, int64_t wall_s) {
   const DeviceConfig& d = config_.home.device;
-  // Unstamped, a report is as old as its arrival: by the house's clock in a simulated house.
-  double at_s = StatesOverMqtt() ? device_now_s_ : static_cast<double>(wall_s);
+  // Unstamped, a report is as old as its arrival.
+  double at_s = ReportClockS(wall_s);
   if (!d.time_field.empty()) {
     auto stamped = ReportTimeSeconds(payload, d.time_field);
     if (!stamped.ok()) return stamped.status();

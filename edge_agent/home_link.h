@@ -67,6 +67,9 @@ class HomeLink {
   void OnMessage(const mqtt::Event& e, int64_t wall_s, LocalSeconds local_now, control::DecisionCycle& cycle);
   void Refuse(const std::string& topic, const Status& why);
   Status OfferDeviceReport(const std::string& payload, int64_t wall_s);
+  // When a report that carries no time of its own arrived: by the house's clock in a simulated
+  // house (StatesOverMqtt), by the wall clock in a real one.
+  double ReportClockS(int64_t wall_s) const { return StatesOverMqtt() ? device_now_s_ : static_cast<double>(wall_s); }
   // `setpoint_c`: the cycle's, what an Off command carries (a valve wants a number with "off").
   void SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c);
   // The season's side at `local_now`: the device cools (ComfortAssumptions::IsSummer).
