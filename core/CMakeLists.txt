@@ -9,6 +9,7 @@ add_library(plugtherm_core STATIC
   comfort/pmv.cc
   tariff/tariff.cc
   learning/mlp.cc
+  learning/mlp_gradient_pass.cc
   learning/rprop.cc
   learning/running_scaler.cc
   learning/exploration.cc
@@ -39,5 +40,12 @@ target_include_directories(plugtherm_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(plugtherm_core PUBLIC Eigen3::Eigen fmt::fmt SQLite::SQLite3 PkgConfig::TOMLPP PRIVATE ZLIB::ZLIB)
 # Eigen's own vectorisation only: no -march flags, so the same code builds for ARMv6.
 target_compile_definitions(plugtherm_core PUBLIC EIGEN_MPL2_ONLY)
+# The one exception, on x86-64 hosts: the gradient pass again, built for AVX2 and chosen at run
+# time where the processor has it (learning/mlp_gradient_pass.h); it gives the portable pass's bits.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
+  target_sources(plugtherm_core PRIVATE learning/mlp_gradient_pass_avx2.cc)
+  set_source_files_properties(learning/mlp_gradient_pass_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  set_source_files_properties(learning/mlp_gradient_pass.cc PROPERTIES COMPILE_DEFINITIONS PLUGTHERM_AVX2_PASS)
+endif()
 
 add_subdirectory(dds)

@@ -8,7 +8,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libsqlite3-dev sqlite3 zlib1g-dev
   libfmt-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libfann-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libncurses-dev gnuplot-nox tmux procps iproute2 nftables iptables libnetfilter-queue-dev
   libmosquitto-dev mosquitto mosquitto-clients openssl

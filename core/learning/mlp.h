@@ -42,6 +42,12 @@ class Mlp {
 
   // Outputs for a batch: (outputs x N).
   Eigen::MatrixXf Forward(const Eigen::MatrixXf& inputs) const;
+  // The same outputs, bit for bit, into `outputs`, with the hidden layers in `buffers`: a caller
+  // that evaluates batches of one size again and again (a retrain's Q iterations) allocates once.
+  struct ForwardBuffers {
+    Eigen::MatrixXf even, odd;
+  };
+  void Forward(const Eigen::MatrixXf& inputs, ForwardBuffers& buffers, Eigen::MatrixXf& outputs) const;
   // Outputs for one sample, without heap allocation (layers up to kMaxLayerWidth wide).
   void ForwardOne(const float* input, float* output) const;
 
@@ -58,9 +64,15 @@ class Mlp {
     std::vector<float> partial_sums;
   };
   using RowMajorMatrixXf = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // The instruction set the gradient's loops are compiled for. kBest is AVX2 on an x86-64 host
+  // that has it, else the portable build (SSE2 on x86-64, NEON or scalar on ARM). AVX2 is used
+  // without FMA, and the order of every sum is fixed, so all kernels give the same bits: a model
+  // trained on the gateway equals the one the Pi would train.
+  enum class Kernel { kBest, kPortable, kAvx2 };
+  static bool KernelAvailable(Kernel kernel);
   void SquaredErrorGradient(const RowMajorMatrixXf& inputs, const Eigen::MatrixXf& targets,
                             const Eigen::MatrixXf& mask, float scale, Workspace& ws,
-                            Eigen::VectorXf& parameter_gradient) const;
+                            Eigen::VectorXf& parameter_gradient, Kernel kernel = Kernel::kBest) const;
 
  private:
   struct LayerView {

@@ -1,6 +1,8 @@
 #include "core/learning/mlp.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <gtest/gtest.h>
 
 namespace plugtherm::learning {
@@ -87,6 +89,29 @@ TEST(Mlp, SquaredErrorGradientIgnoresMaskedOutputs) {
   target.row(1).array() += 100.0f;
   mlp.SquaredErrorGradient(x, target, mask, 1.0f, ws, after);
   EXPECT_EQ(before, after);
+}
+
+// The AVX2 pass must give the portable pass's bits (mlp.h: a model trained on the gateway equals
+// the one the Pi would train): both shapes the presets use, a batch that ends inside a block, a
+// mask with holes.
+TEST(Mlp, EveryKernelGivesTheSameBits) {
+  if (!Mlp::KernelAvailable(Mlp::Kernel::kAvx2)) GTEST_SKIP() << "no AVX2 pass on this machine";
+  for (const MlpShape& shape : {MlpShape{4, {10, 10}, 3}, MlpShape{8, {10, 10}, 1}, MlpShape{5, {17}, 2}}) {
+    Mlp mlp(shape);
+    Random rng(11);
+    mlp.InitializeRandom(rng);
+    const int n = 1000 + 13;
+    const Mlp::RowMajorMatrixXf x = Eigen::MatrixXf::Random(shape.inputs, n) * 3.0f;
+    const Eigen::MatrixXf target = Eigen::MatrixXf::Random(shape.outputs, n);
+    const Eigen::MatrixXf mask = (Eigen::MatrixXf::Random(shape.outputs, n).array() > 0).cast<float>();
+    Mlp::Workspace ws;
+    Eigen::VectorXf portable, avx2;
+    mlp.SquaredErrorGradient(x, target, mask, 1.0f / n, ws, portable, Mlp::Kernel::kPortable);
+    mlp.SquaredErrorGradient(x, target, mask, 1.0f / n, ws, avx2, Mlp::Kernel::kAvx2);
+    ASSERT_EQ(portable.size(), avx2.size());
+    for (Eigen::Index i = 0; i < portable.size(); ++i)
+      EXPECT_EQ(std::bit_cast<uint32_t>(portable[i]), std::bit_cast<uint32_t>(avx2[i])) << "parameter " << i;
+  }
 }
 
 TEST(Mlp, SameSeedSameWeights) {

@@ -37,9 +37,8 @@ Batch ToBatch(const std::vector<TrainingSample>& samples, int features) {
   return b;
 }
 
-// min_a Q(s', a) over the actions each next state allows.
-Eigen::VectorXf NextMin(const QModel& model, const Batch& batch) {
-  const Eigen::MatrixXf q = model.EvaluateAll(batch.next_states);
+// min_a Q(s', a) over the actions each next state allows, given Q of every action.
+Eigen::VectorXf NextMin(const Eigen::MatrixXf& q, const Batch& batch) {
   if (batch.all_next_actions) return q.colwise().minCoeff().transpose();
   Eigen::VectorXf out(q.cols());
   for (Eigen::Index j = 0; j < q.cols(); ++j) {
@@ -50,6 +49,24 @@ Eigen::VectorXf NextMin(const QModel& model, const Batch& batch) {
   }
   return out;
 }
+
+// The next states' Q under the model's current weights, once per Q iteration: the network
+// inputs are built once per retrain (the input scaling is fitted before the iterations) and the
+// buffers are reused, so an iteration allocates nothing of the batch's size.
+class NextStateQ {
+ public:
+  NextStateQ(const QModel& model, const Batch& batch) : model_(model), inputs_(model.EvaluationInputs(batch.next_states)) {}
+  const Eigen::MatrixXf& Evaluate() {
+    model_.EvaluateInputs(inputs_, buffers_, outputs_, q_);
+    return q_;
+  }
+
+ private:
+  const QModel& model_;
+  const Eigen::MatrixXf inputs_;
+  Mlp::ForwardBuffers buffers_;
+  Eigen::MatrixXf outputs_, q_;
+};
 
 float BootstrapBias(const Batch& batch, const Eigen::VectorXf& next_min) {
   double next_sum = 0, cost_sum = 0;
@@ -69,7 +86,7 @@ TargetFrame NfqTrainer::FrameOf(const QModel& model, const std::vector<TrainingS
   if (samples.empty()) return {};
   const Batch batch = ToBatch(samples, model.feature_count());
   TargetFrame frame = TargetRange(config_, batch.costs.minCoeff(), batch.costs.maxCoeff());
-  if (config_.center_targets) frame.centre = BootstrapBias(batch, NextMin(model, batch));
+  if (config_.center_targets) frame.centre = BootstrapBias(batch, NextMin(model.EvaluateAll(batch.next_states), batch));
   return frame;
 }
 
@@ -97,8 +114,9 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   // cost seen or above the terminal value; clamping keeps the bootstrap from running away on
   // extrapolated Q values (without it Q diverged to -2000 in the toy-zone runs).
   const TargetFrame range = TargetRange(config_, batch.costs.minCoeff(), batch.costs.maxCoeff());
+  NextStateQ next_q(model, batch);
   for (int it = 0; it < config_.iterations; ++it) {
-    const Eigen::VectorXf next_min = NextMin(model, batch);
+    const Eigen::VectorXf next_min = NextMin(next_q.Evaluate(), batch);
     TargetFrame frame = range;
     if (config_.center_targets) frame.centre = BootstrapBias(batch, next_min);
     for (Eigen::Index j = 0; j < n; ++j)

@@ -75,18 +75,34 @@ Eigen::MatrixXf QModel::ScaleStates(const Eigen::MatrixXf& states) const {
 }
 
 Eigen::MatrixXf QModel::EvaluateAll(const Eigen::MatrixXf& states) const {
-  const Eigen::MatrixXf scaled = ScaleStates(states);
-  if (encoding_ == ActionEncoding::kOutputPerAction) return mlp_.Forward(scaled);
+  Mlp::ForwardBuffers buffers;
+  Eigen::MatrixXf outputs, q;
+  EvaluateInputs(EvaluationInputs(states), buffers, outputs, q);
+  return q;
+}
+
+Eigen::MatrixXf QModel::EvaluationInputs(const Eigen::MatrixXf& states) const {
+  Eigen::MatrixXf scaled = ScaleStates(states);
+  if (encoding_ == ActionEncoding::kOutputPerAction) return scaled;
   const Eigen::Index n = states.cols();
   Eigen::MatrixXf in(features_ + 1, kActionCount * n);
   for (int a = 0; a < kActionCount; ++a) {
     in.block(0, a * n, features_, n) = scaled;
     in.block(features_, a * n, 1, n).setConstant(kActionCode[a]);
   }
-  const Eigen::MatrixXf out = mlp_.Forward(in);
-  Eigen::MatrixXf q(kActionCount, n);
-  for (int a = 0; a < kActionCount; ++a) q.row(a) = out.block(0, a * n, 1, n);
-  return q;
+  return in;
+}
+
+void QModel::EvaluateInputs(const Eigen::MatrixXf& inputs, Mlp::ForwardBuffers& buffers, Eigen::MatrixXf& outputs,
+                            Eigen::MatrixXf& q) const {
+  if (encoding_ == ActionEncoding::kOutputPerAction) {
+    mlp_.Forward(inputs, buffers, q);
+    return;
+  }
+  mlp_.Forward(inputs, buffers, outputs);
+  const Eigen::Index n = inputs.cols() / kActionCount;
+  q.resize(kActionCount, n);
+  for (int a = 0; a < kActionCount; ++a) q.row(a) = outputs.block(0, a * n, 1, n);
 }
 
 Eigen::MatrixXf QModel::FitInputs(const Eigen::MatrixXf& states, const std::vector<int>& actions) const {

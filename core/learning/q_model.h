@@ -61,6 +61,13 @@ class QModel {
   QValues Evaluate(const StateVector& state) const { return Evaluate(SensorFeatures(state)); }
   // Q for every action of a batch of raw feature columns (feature_count() x N): kActionCount x N.
   Eigen::MatrixXf EvaluateAll(const Eigen::MatrixXf& states) const;
+  // EvaluateAll in two halves, for a caller that evaluates the same states under changing
+  // weights (a retrain's Q iterations): the network inputs of `states`, built once under the
+  // current input scaling, then Q from them into `q`, reusing `buffers` and `outputs`. The same
+  // bits as EvaluateAll.
+  Eigen::MatrixXf EvaluationInputs(const Eigen::MatrixXf& states) const;
+  void EvaluateInputs(const Eigen::MatrixXf& inputs, Mlp::ForwardBuffers& buffers, Eigen::MatrixXf& outputs,
+                      Eigen::MatrixXf& q) const;
 
   // What fitting Q(states_j, actions_j) needs: the network inputs for each sample, and a mask
   // (outputs x N) that is 1 where the network's output is that sample's Q.

@@ -1,6 +1,8 @@
 // plugtherm-bench: the learning core's costs.
 //   BM_NfqRetrain/N  one full retrain as the controller does it (nfq-paper's network and epochs)
 //   BM_NfqRetrainAgent/N  the same with nfq, plugtherm-edge's default controller
+//   BM_GradientPass/kernel  one epoch's gradient over 4000 samples of nfq's network, on each
+//                    kernel this machine has (0 portable, 1 AVX2: the same bits)
 //   BM_Decide        one decision of the cycle, retrain excluded (nfq-paper; BM_DecideAgent: nfq)
 //   BM_Pmv           one ISO 7730 PMV evaluation
 #include <benchmark/benchmark.h>
@@ -69,6 +71,29 @@ void BM_NfqRetrainAgent(benchmark::State& state) {
   RetrainBenchmark(state, control::PresetConfig(control::ControllerVariant::kNfq));
 }
 BENCHMARK(BM_NfqRetrainAgent)->Arg(4000)->Unit(benchmark::kMillisecond)->MinTime(3.0);
+
+void BM_GradientPass(benchmark::State& state) {
+  const auto kernel = state.range(0) == 0 ? learning::Mlp::Kernel::kPortable : learning::Mlp::Kernel::kAvx2;
+  if (!learning::Mlp::KernelAvailable(kernel)) {
+    state.SkipWithError("this kernel is not built or not supported here");
+    return;
+  }
+  const auto cfg = control::PresetConfig(control::ControllerVariant::kNfq);
+  learning::Mlp mlp(cfg.network);
+  Random rng(3);
+  mlp.InitializeRandom(rng);
+  const int n = 4000;
+  const learning::Mlp::RowMajorMatrixXf x = Eigen::MatrixXf::Random(cfg.network.inputs, n);
+  const Eigen::MatrixXf target = Eigen::MatrixXf::Random(cfg.network.outputs, n);
+  const Eigen::MatrixXf mask = Eigen::MatrixXf::Ones(cfg.network.outputs, n);
+  learning::Mlp::Workspace ws;
+  Eigen::VectorXf grad;
+  for (auto _ : state) {
+    mlp.SquaredErrorGradient(x, target, mask, 1.0f / n, ws, grad, kernel);
+    benchmark::DoNotOptimize(grad.data());
+  }
+}
+BENCHMARK(BM_GradientPass)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void DecideBenchmark(benchmark::State& state, control::ControllerConfig cfg) {
   cfg.min_transitions_to_train = 100000;  // the most ValidateControllerConfig allows: no retrain for 100000 steps
