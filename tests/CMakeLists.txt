@@ -48,6 +48,7 @@ add_executable(plugtherm-sim-tests
   ../zone_sim/experiment/report_test.cc
   ../zone_sim/experiment/compare_report_test.cc
   ../zone_sim/experiment/compare_test.cc
+  ../zone_sim/experiment/table1_test.cc
 )
 # The physics and the in-process runs build and test without Fast DDS: plugtherm_sim alone.
 target_link_libraries(plugtherm-sim-tests PRIVATE plugtherm_sim GTest::gtest_main)

@@ -1,5 +1,6 @@
 #include "zone_sim/experiment/table1.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <mutex>
@@ -119,6 +120,16 @@ std::vector<std::string> Dominating(const SeasonView& v, const Table1Run* j) {
     if (r->result.total.energy_kwh < j->result.total.energy_kwh && r->result.total.mean_abs_pmv < j->result.total.mean_abs_pmv)
       out.push_back(r->label);
   return out;
+}
+
+std::vector<const Table1Run*> FixedParetoFront(const SeasonView& v) {
+  std::vector<const Table1Run*> front;
+  for (const Table1Run* r : v.rbc)
+    if (Dominating(v, r).empty()) front.push_back(r);
+  std::sort(front.begin(), front.end(), [](const Table1Run* a, const Table1Run* b) {
+    return a->result.total.energy_kwh < b->result.total.energy_kwh;
+  });
+  return front;
 }
 
 double Share(double part, double whole) { return std::fabs(whole) > 1e-9 ? 100.0 * part / whole : NAN; }

@@ -81,6 +81,9 @@ SeasonView ViewOf(const std::vector<Table1Run>& runs, Season season);
 
 // Labels of the fixed set-points that beat `j` in energy and in comfort at once.
 std::vector<std::string> Dominating(const SeasonView& v, const Table1Run* j);
+// The fixed set-points that no other fixed set-point dominates (Dominating is empty), in order
+// of energy: the front Fig. 5 draws as a line.
+std::vector<const Table1Run*> FixedParetoFront(const SeasonView& v);
 
 // part / whole in percent; NaN when whole is zero (the report prints it as n/a).
 double Share(double part, double whole);

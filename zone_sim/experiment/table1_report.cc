@@ -209,11 +209,41 @@ std::string TdData(const SeasonView& w, const SeasonView& s) {
 }
 
 // Fig. 5: energy against comfort.
+// The family a run is drawn in, Fig. 5's legend: the learning controller's name, "oracle",
+// "schedule" or "fixed".
+std::string FamilyOf(const Table1Run& run) {
+  switch (run.controller.kind) {
+    case controllers::ControllerSpec::Kind::kFixed: return "fixed";
+    case controllers::ControllerSpec::Kind::kSchedule: return "schedule";
+    case controllers::ControllerSpec::Kind::kOracle: return "oracle";
+    case controllers::ControllerSpec::Kind::kNfq: return control::ToString(run.controller.variant);
+  }
+  return "?";
+}
+
+bool HasTradeoff(const Table1Run& run) {
+  using Kind = controllers::ControllerSpec::Kind;
+  return run.controller.kind == Kind::kNfq || run.controller.kind == Kind::kOracle;
+}
+
+// Fig. 5's data, two gnuplot index blocks per season: every run (family, trade-off or -1 for
+// those that have none, energy, mean |PMV|), then the fixed set-points on the season's Pareto
+// front (none cheaper is as comfortable), in order of energy, with their set-points.
 std::string EnergyComfortData(const std::vector<Table1Run>& runs) {
-  std::string ec = "# season controller energy_kwh mean_abs_pmv\n";
-  for (const Table1Run& j : runs)
-    ec += fmt::format("{} \"{}\" {:.3f} {:.4f}\n", ToString(j.season), j.label, j.result.total.energy_kwh,
-                      j.result.total.mean_abs_pmv);
+  std::string ec;
+  for (Season season : kTable1Seasons) {
+    ec += fmt::format("# {}: family tradeoff energy_kwh mean_abs_pmv\n", ToString(season));
+    for (const Table1Run& j : runs)
+      if (j.season == season)
+        ec += fmt::format("{} {} {:.3f} {:.4f}\n", FamilyOf(j), HasTradeoff(j) ? j.tradeoff() : -1.0,
+                          j.result.total.energy_kwh, j.result.total.mean_abs_pmv);
+    ec += fmt::format("\n\n# {}: fixed set-points on the Pareto front: energy_kwh mean_abs_pmv setpoint_c\n",
+                      ToString(season));
+    for (const Table1Run* f : FixedParetoFront(ViewOf(runs, season)))
+      ec += fmt::format("{:.3f} {:.4f} {:g}\n", f->result.total.energy_kwh, f->result.total.mean_abs_pmv,
+                        f->controller.setpoint_c);
+    ec += "\n\n";
+  }
   return ec;
 }
 
@@ -243,16 +273,27 @@ plot "fig4_td.dat" using 1:2 with lines title "winter tr=0", "" using 1:3 with l
 unset logscale y
 
 set output "fig5_energy_comfort.png"
-set multiplot layout 1,2 title "Fig. 5: energy against comfort"
+set terminal pngcairo size 1200,760 font ",10"
+set multiplot layout 1,2 title "Fig. 5: energy against comfort (colour: controller; symbol: trade-off; line: the fixed set-points' Pareto front)"
 set xlabel "electricity (kWh)"
 set ylabel "mean |PMV| (occupied)"
-unset key
-set title "winter"
-plot "fig5_energy_comfort.dat" using ($3):(strcol(1) eq "winter" ? $4 : 1/0) with points pt 7 ps 1.5, \
-     "" using ($3):(strcol(1) eq "winter" ? $4 : 1/0):2 with labels offset 0,1 font ",8"
-set title "summer"
-plot "fig5_energy_comfort.dat" using ($3):(strcol(1) eq "summer" ? $4 : 1/0) with points pt 7 ps 1.5, \
-     "" using ($3):(strcol(1) eq "summer" ? $4 : 1/0):2 with labels offset 0,1 font ",8"
+set grid
+families = "nfq nfq-paper pmv-rule oracle schedule"
+colours = "#1f77b4 #ff7f0e #2ca02c #d62728 #9467bd"
+trpt(t) = t < 0 ? 13 : (t == 0 ? 7 : (t == 1 ? 5 : 9))
+set key inside top left box opaque samplen 1 spacing 1.1
+do for [season = 0:1] {
+  set title (season == 0 ? "winter" : "summer")
+  if (season == 1) { unset key }
+  plot "fig5_energy_comfort.dat" index 2*season+1 using 1:2 with linespoints lw 2 pt 6 ps 1.4 lc rgb "gray50" title "fixed set-point", \
+       "" index 2*season+1 using 1:2:(sprintf("%g C", $3)) with labels left offset 1,0.4 font ",8" textcolor rgb "gray30" notitle, \
+       "" index 2*season using (strcol(1) eq "fixed" ? $3 : 1/0):4 with points pt 6 ps 1.2 lc rgb "gray70" notitle, \
+       for [i=1:words(families)] "" index 2*season using (strcol(1) eq word(families, i) ? $3 : 1/0):4:(trpt($2)) \
+           with points pt variable ps 1.8 lc rgb word(colours, i) notitle, \
+       for [i=1:words(families)] NaN with points pt 7 ps 1.8 lc rgb word(colours, i) title word(families, i), \
+       NaN with points pt 7 lc rgb "black" title "tr = 0", NaN with points pt 9 lc rgb "black" title "tr = 0.5", \
+       NaN with points pt 5 lc rgb "black" title "tr = 1"
+}
 unset multiplot
 )gp";
 

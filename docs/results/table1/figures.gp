@@ -24,14 +24,25 @@ plot "fig4_td.dat" using 1:2 with lines title "winter tr=0", "" using 1:3 with l
 unset logscale y
 
 set output "fig5_energy_comfort.png"
-set multiplot layout 1,2 title "Fig. 5: energy against comfort"
+set terminal pngcairo size 1200,760 font ",10"
+set multiplot layout 1,2 title "Fig. 5: energy against comfort (colour: controller; symbol: trade-off; line: the fixed set-points' Pareto front)"
 set xlabel "electricity (kWh)"
 set ylabel "mean |PMV| (occupied)"
-unset key
-set title "winter"
-plot "fig5_energy_comfort.dat" using ($3):(strcol(1) eq "winter" ? $4 : 1/0) with points pt 7 ps 1.5, \
-     "" using ($3):(strcol(1) eq "winter" ? $4 : 1/0):2 with labels offset 0,1 font ",8"
-set title "summer"
-plot "fig5_energy_comfort.dat" using ($3):(strcol(1) eq "summer" ? $4 : 1/0) with points pt 7 ps 1.5, \
-     "" using ($3):(strcol(1) eq "summer" ? $4 : 1/0):2 with labels offset 0,1 font ",8"
+set grid
+families = "nfq nfq-paper pmv-rule oracle schedule"
+colours = "#1f77b4 #ff7f0e #2ca02c #d62728 #9467bd"
+trpt(t) = t < 0 ? 13 : (t == 0 ? 7 : (t == 1 ? 5 : 9))
+set key inside top left box opaque samplen 1 spacing 1.1
+do for [season = 0:1] {
+  set title (season == 0 ? "winter" : "summer")
+  if (season == 1) { unset key }
+  plot "fig5_energy_comfort.dat" index 2*season+1 using 1:2 with linespoints lw 2 pt 6 ps 1.4 lc rgb "gray50" title "fixed set-point", \
+       "" index 2*season+1 using 1:2:(sprintf("%g C", $3)) with labels left offset 1,0.4 font ",8" textcolor rgb "gray30" notitle, \
+       "" index 2*season using (strcol(1) eq "fixed" ? $3 : 1/0):4 with points pt 6 ps 1.2 lc rgb "gray70" notitle, \
+       for [i=1:words(families)] "" index 2*season using (strcol(1) eq word(families, i) ? $3 : 1/0):4:(trpt($2)) \
+           with points pt variable ps 1.8 lc rgb word(colours, i) notitle, \
+       for [i=1:words(families)] NaN with points pt 7 ps 1.8 lc rgb word(colours, i) title word(families, i), \
+       NaN with points pt 7 lc rgb "black" title "tr = 0", NaN with points pt 9 lc rgb "black" title "tr = 0.5", \
+       NaN with points pt 5 lc rgb "black" title "tr = 1"
+}
 unset multiplot
