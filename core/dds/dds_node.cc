@@ -195,7 +195,7 @@ Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
   auto impl = std::make_unique<Impl>();
   impl->timing = ProfileOf(options).empty() ? kLoopbackTiming : kLanTiming;
   if (!options.security_dir.empty()) {
-    Status s = ApplySecurity(options.security_dir, options.identity, options.write_partitions, qos, publisher_qos, subscriber_qos);
+    Status s = ApplySecurity(options.security_dir, options.identity, options.write_partitions, options.read_partitions, qos, publisher_qos, subscriber_qos);
     if (!s.ok()) return s;
     impl->scopes = std::make_unique<WriterScopes>();
   }

@@ -26,10 +26,12 @@ struct NodeOptions {
   std::string name = "plugtherm";
   std::string profile_file;  // empty: FASTRTPS_DEFAULT_PROFILES_FILE, else the loopback default
   // DDS-Security (core/dds/security.h): empty security_dir is off; identity names the folder's
-  // participant; write_partitions are the zones it writes for (empty: "*", every zone).
+  // participant; write_partitions are the zones it writes for and read_partitions the zones it
+  // reads (empty: "*", every zone); its signed permissions must grant both.
   std::string security_dir;
   std::string identity;
   std::vector<std::string> write_partitions;
+  std::vector<std::string> read_partitions;
 };
 
 namespace detail {

@@ -5,6 +5,7 @@
 namespace plugtherm::dds {
 
 Status ApplySecurity(const std::string& dir, const std::string& identity, const std::vector<std::string>& write_partitions,
+                     const std::vector<std::string>& read_partitions,
                      eprosima::fastdds::dds::DomainParticipantQos& participant, eprosima::fastdds::dds::PublisherQos& publisher,
                      eprosima::fastdds::dds::SubscriberQos& subscriber) {
   auto props = SecurityProperties(dir, identity);
@@ -12,7 +13,8 @@ Status ApplySecurity(const std::string& dir, const std::string& identity, const 
   for (const SecurityProperty& p : *props) participant.properties().properties().emplace_back(p.name, p.value);
   if (write_partitions.empty()) publisher.partition().push_back("*");
   for (const std::string& z : write_partitions) publisher.partition().push_back(z.c_str());
-  subscriber.partition().push_back("*");
+  if (read_partitions.empty()) subscriber.partition().push_back("*");
+  for (const std::string& z : read_partitions) subscriber.partition().push_back(z.c_str());
   return Status::Ok();
 }
 

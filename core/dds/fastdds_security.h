@@ -17,9 +17,10 @@
 
 namespace plugtherm::dds {
 
-// Adds `identity`'s properties to `participant`, puts `publisher` in `write_partitions` ("*"
-// when empty) and `subscriber` in "*".
+// Adds `identity`'s properties to `participant`, puts `publisher` in `write_partitions` and
+// `subscriber` in `read_partitions` ("*" when empty).
 Status ApplySecurity(const std::string& dir, const std::string& identity, const std::vector<std::string>& write_partitions,
+                     const std::vector<std::string>& read_partitions,
                      eprosima::fastdds::dds::DomainParticipantQos& participant, eprosima::fastdds::dds::PublisherQos& publisher,
                      eprosima::fastdds::dds::SubscriberQos& subscriber);
 

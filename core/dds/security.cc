@@ -46,6 +46,13 @@ Result<std::vector<SecurityProperty>> SecurityProperties(const std::string& dir,
     if (!uri.ok()) return uri.status();
     props.push_back({name, *uri});
   }
+  // The house's revocation list, once make-pki.sh has revoked an identity: a participant that
+  // has it refuses every certificate it lists.
+  if (std::error_code ec; fs::exists(root / kRevocationListFile, ec)) {
+    auto uri = FileUri(root / kRevocationListFile);
+    if (!uri.ok()) return uri.status();
+    props.push_back({"dds.sec.auth.builtin.PKI-DH.identity_crl", *uri});
+  }
   return props;
 }
 

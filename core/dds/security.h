@@ -4,12 +4,14 @@
 //   DIR/ca.cert.pem         identity CA and permissions CA
 //   DIR/governance.p7s      the domain's governance, signed by the CA
 //   DIR/<identity>/cert.pem key.pem permissions.p7s
+//   DIR/crl.pem             the identities the CA revoked (optional: only after a revocation)
 //
 // Identities are named by role: edge-<zone id>, trainer, dash, sim.
 //
 // Zone scoping: permissions grant writing by topic and partition, so with security on every
 // writer is in the partitions of the zones it writes for (an edge agent: its own zone; the
-// simulator: every zone; the trainer: "*", all of them), and every reader is in "*". Content
+// simulator: every zone; the trainer: "*", all of them); an edge agent's readers are in its own
+// zone's partition, the others' in "*", and reading is granted the same way. Content
 // filters on zone_id work as before. Access control refuses a writer in a partition its signed
 // permissions do not grant, locally and at every remote reader; WriterScopes then refuses a
 // sample whose zone_id is not among its writer's partitions, so zone A's agent cannot speak for
@@ -27,6 +29,7 @@ namespace plugtherm::dds {
 inline constexpr const char* kTrainerIdentity = "trainer";
 inline constexpr const char* kDashIdentity = "dash";
 inline constexpr const char* kSimIdentity = "sim";
+inline constexpr const char* kRevocationListFile = "crl.pem";
 // The identity of the edge agent of `zone_id`.
 std::string EdgeIdentity(const std::string& zone_id);
 

@@ -30,11 +30,11 @@ organizationName = optional
 CNF
 openssl ecparam -name prime256v1 -genkey -noout -out "$d/key.pem"
 openssl req -new -key "$d/key.pem" -subj "/O=plugtherm/CN=expired" -out "$d/cert.csr"
-openssl ca -batch -config "$d/db/ca.cnf" -cert "$DIR/ca.cert.pem" -keyfile "$DIR/ca.key.pem" -notext \
+openssl ca -batch -config "$d/db/ca.cnf" -cert "$DIR/ca.cert.pem" -keyfile "$DIR/ca-private/ca.key.pem" -notext \
   -startdate 20200101000000Z -enddate 20200201000000Z -in "$d/cert.csr" -out "$d/cert.pem" 2>/dev/null
 sed -e 's/CN=dash,O=plugtherm/CN=expired,O=plugtherm/' -e 's/grant name="dash"/grant name="expired"/' \
   "$DIR/dash/permissions.xml" > "$d/permissions.xml"
-openssl smime -sign -text -in "$d/permissions.xml" -out "$d/permissions.p7s" -signer "$DIR/ca.cert.pem" -inkey "$DIR/ca.key.pem"
+openssl smime -sign -text -in "$d/permissions.xml" -out "$d/permissions.p7s" -signer "$DIR/ca.cert.pem" -inkey "$DIR/ca-private/ca.key.pem"
 rm -rf "$d/db" "$d/cert.csr"
 
 # Tampered: the signed text now lets the dashboard publish anything.

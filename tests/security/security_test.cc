@@ -44,9 +44,13 @@ class Security : public ::testing::Test {
     if (off != nullptr && std::string(off) == "1") return o;
     o.security_dir = dir.empty() ? dir_.string() : dir;
     o.identity = identity;
+    // An edge agent reads in the partitions it writes in, as plugtherm-edge does.
+    if (identity.rfind("edge-", 0) == 0) o.read_partitions = partitions;
     o.write_partitions = std::move(partitions);
     return o;
   }
+  static void Run(const std::string& command) { ASSERT_EQ(std::system((command + " >/dev/null").c_str()), 0) << command; }
+  static std::string MakePki() { return std::string(PLUGTHERM_MAKE_PKI); }
   static std::unique_ptr<dds::Node> Open(const dds::NodeOptions& o) {
     auto node = dds::Node::Create(o);
     EXPECT_TRUE(node.ok()) << node.status().ToString();
@@ -200,6 +204,95 @@ TEST_F(Security, AnotherHouseHearsNothing) {
   msg::ModelUpdate heard;
   ASSERT_TRUE(Hears(our_reader, seconds(20), heard));
   EXPECT_FALSE(Hears(their_reader, seconds(2), heard)) << "another house's dashboard read our trainer";
+}
+
+// Zone A's agent reads its own zone's partition only: a reader in zone B's partition, or in
+// every zone's, is refused to its certificate; in its own it hears the trainer.
+TEST_F(Security, AgentReadsItsOwnZoneOnly) {
+  constexpr int kDomain = 203;
+  auto trainer = Open(Secure(kDomain, dds::kTrainerIdentity));
+  dds::NodeOptions spy_options = Secure(kDomain, dds::EdgeIdentity("zA"), {"zA"});
+  spy_options.read_partitions = {"zB"};
+  auto spy = Open(spy_options);
+  spy_options.read_partitions = {};  // "*"
+  auto wide = Open(spy_options);
+  auto a = Open(Secure(kDomain, dds::EdgeIdentity("zA"), {"zA"}));
+  ASSERT_TRUE(trainer && spy && wide && a);
+  EXPECT_FALSE(spy->MakeReader<msg::ModelUpdate>().ok()) << "zone A's certificate read models in zone B's partition";
+  EXPECT_FALSE(wide->MakeReader<msg::ModelUpdate>().ok()) << "zone A's certificate read models in every partition";
+  EXPECT_FALSE(a->MakeReader<msg::Transition>().ok()) << "an agent's certificate read other agents' transitions";
+  auto own = a->MakeReader<msg::ModelUpdate>();
+  ASSERT_TRUE(own.ok()) << own.status().ToString();
+  auto models = *trainer->MakeWriter<msg::ModelUpdate>();
+  ASSERT_TRUE(models.Write(Model("zA")).ok());
+  msg::ModelUpdate heard;
+  dds::Reader<msg::ModelUpdate> reader = *own;
+  EXPECT_TRUE(Hears(reader, seconds(20), heard)) << "zone A's agent must hear the trainer in its own partition";
+}
+
+// Enrolment (make-pki.sh request / sign / install): the device makes its key, only its request
+// goes to the gateway, only certificates and signed documents come back, and the enrolled agent
+// is heard by the house's trainer. The device's folder never holds the CA's key, nor the
+// gateway's the device's.
+TEST_F(Security, AnEnrolledDeviceJoinsWithoutTheCaKey) {
+  constexpr int kDomain = 204;
+  const fs::path device = dir_.string() + "-device", bundle = dir_.string() + "-bundle";
+  fs::remove_all(device);
+  fs::remove_all(bundle);
+  Run(MakePki() + " request " + device.string() + " zC");
+  Run(MakePki() + " sign " + dir_.string() + " " + (device / "edge-zC.csr").string() + " " + bundle.string());
+  EXPECT_FALSE(fs::exists(dir_ / "edge-zC" / "key.pem")) << "the device's key reached the gateway";
+  EXPECT_FALSE(fs::exists(bundle / "edge-zC" / "key.pem"));
+  Run(MakePki() + " install " + device.string() + " " + bundle.string());
+  EXPECT_FALSE(fs::exists(device / "ca-private")) << "the CA's key reached the device";
+  EXPECT_FALSE(fs::exists(device / "ca.key.pem"));
+  EXPECT_NE(std::system((MakePki() + " install " + device.string() + " " + dir_.string() + " 2>/dev/null").c_str()), 0)
+      << "install took a folder that holds the CA's key";
+  auto trainer = Open(Secure(kDomain, dds::kTrainerIdentity));
+  auto agent = Open(Secure(kDomain, dds::EdgeIdentity("zC"), {"zC"}, device.string()));
+  ASSERT_TRUE(trainer && agent);
+  auto states = *trainer->MakeReader<msg::ZoneState>();
+  auto writer = *agent->MakeWriter<msg::ZoneState>();
+  ASSERT_TRUE(writer.WaitForReaders(1, seconds(20))) << "the enrolled agent was not matched with the trainer";
+  ASSERT_TRUE(writer.Write(State("zC")).ok());
+  msg::ZoneState heard;
+  EXPECT_TRUE(Hears(states, seconds(20), heard));
+  EXPECT_EQ(heard.zone_id(), "zC");
+  fs::remove_all(device);
+  fs::remove_all(bundle);
+}
+
+// A revoked identity is refused by every participant that has the house's revocation list,
+// though the revoked device still holds a valid-looking folder (copied before the revocation).
+TEST_F(Security, ARevokedAgentIsRefused) {
+  constexpr int kDomain = 205;
+  const fs::path house = dir_.string() + "-revoking", stale = dir_.string() + "-stale";
+  fs::remove_all(house);
+  fs::remove_all(stale);
+  Run(MakePki() + " " + house.string() + " zA zB");
+  fs::copy(house, stale, fs::copy_options::recursive);
+  Run(MakePki() + " revoke " + house.string() + " edge-zB");
+  ASSERT_TRUE(fs::exists(house / dds::kRevocationListFile));
+  auto trainer = Open(Secure(kDomain, dds::kTrainerIdentity, {}, house.string()));
+  auto revoked = Open(Secure(kDomain, dds::EdgeIdentity("zB"), {"zB"}, stale.string()));
+  auto kept = Open(Secure(kDomain, dds::EdgeIdentity("zA"), {"zA"}, stale.string()));
+  ASSERT_TRUE(trainer && revoked && kept);
+  auto states = *trainer->MakeReader<msg::ZoneState>();
+  auto from_kept = *kept->MakeWriter<msg::ZoneState>();
+  auto from_revoked = *revoked->MakeWriter<msg::ZoneState>();
+  ASSERT_TRUE(from_kept.WaitForReaders(1, seconds(20))) << "an agent that was not revoked must still join";
+  for (int i = 0; i < 20; ++i) {
+    ASSERT_TRUE(from_revoked.Write(State("zB")).ok());
+    std::this_thread::sleep_for(milliseconds(100));
+  }
+  ASSERT_TRUE(from_kept.Write(State("zA")).ok());
+  msg::ZoneState heard;
+  ASSERT_TRUE(Hears(states, seconds(20), heard));
+  EXPECT_EQ(heard.zone_id(), "zA") << "the trainer heard the revoked agent";
+  EXPECT_FALSE(Hears(states, seconds(1), heard)) << "a further sample arrived from " << heard.zone_id();
+  EXPECT_EQ(from_revoked.MatchedReaders(), 0) << "the revoked agent was matched with the trainer";
+  fs::remove_all(house);
+  fs::remove_all(stale);
 }
 
 TEST(SecurityFiles, MissingFileIsNamed) {
