@@ -20,7 +20,10 @@ void PortableGradientPass(const GradientPass& pass) { RunGradientPass(pass); }
 
 // Asked here, in a file built for every processor, so that nothing AVX2 runs before the answer.
 #ifdef PLUGTHERM_AVX2_PASS
-bool Avx2PassUsable() { return __builtin_cpu_supports("avx2"); }
+bool Avx2PassUsable() {
+  __builtin_cpu_init();  // callable from a static initialiser too (a benchmark's registration)
+  return __builtin_cpu_supports("avx2");
+}
 #else
 bool Avx2PassUsable() { return false; }
 void Avx2GradientPass(const GradientPass& pass) { RunGradientPass(pass); }

@@ -2,7 +2,7 @@
 //   BM_NfqRetrain/N  one full retrain as the controller does it (nfq-paper's network and epochs)
 //   BM_NfqRetrainAgent/N  the same with nfq, plugtherm-edge's default controller
 //   BM_GradientPass/kernel  one epoch's gradient over 4000 samples of nfq's network, on each
-//                    kernel this machine has (0 portable, 1 AVX2: the same bits)
+//                    kernel this machine has (0 portable, 1 AVX2 where it runs: the same bits)
 //   BM_Decide        one decision of the cycle, retrain excluded (nfq-paper; BM_DecideAgent: nfq)
 //   BM_Pmv           one ISO 7730 PMV evaluation
 #include <benchmark/benchmark.h>
@@ -74,10 +74,6 @@ BENCHMARK(BM_NfqRetrainAgent)->Arg(4000)->Unit(benchmark::kMillisecond)->MinTime
 
 void BM_GradientPass(benchmark::State& state) {
   const auto kernel = state.range(0) == 0 ? learning::Mlp::Kernel::kPortable : learning::Mlp::Kernel::kAvx2;
-  if (!learning::Mlp::KernelAvailable(kernel)) {
-    state.SkipWithError("this kernel is not built or not supported here");
-    return;
-  }
   const auto cfg = control::PresetConfig(control::ControllerVariant::kNfq);
   learning::Mlp mlp(cfg.network);
   Random rng(3);
@@ -93,7 +89,11 @@ void BM_GradientPass(benchmark::State& state) {
     benchmark::DoNotOptimize(grad.data());
   }
 }
-BENCHMARK(BM_GradientPass)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+// The AVX2 pass only where it runs (not on the Pi).
+BENCHMARK(BM_GradientPass)->Apply([](benchmark::internal::Benchmark* b) {
+  b->Arg(0);
+  if (learning::Mlp::KernelAvailable(learning::Mlp::Kernel::kAvx2)) b->Arg(1);
+})->Unit(benchmark::kMicrosecond);
 
 void DecideBenchmark(benchmark::State& state, control::ControllerConfig cfg) {
   cfg.min_transitions_to_train = 100000;  // the most ValidateControllerConfig allows: no retrain for 100000 steps
