@@ -115,12 +115,16 @@ rm -rf "$COMMON_STAGE"
 stage_programs "$COMMON_STAGE" plugtherm-dash
 mkdir -p "$COMMON_STAGE/etc/plugtherm" "$COMMON_STAGE/usr/share/doc/plugtherm-common"
 install -m 644 deploy/dds/*.xml "$COMMON_STAGE/etc/plugtherm/"
+# make-pki.sh, for enrolling a Pi with its gateway on both sides (deploy/README.md).
+install -m 755 deploy/security/make-pki.sh "$COMMON_STAGE/usr/bin/plugtherm-pki"
 cat > "$COMMON_STAGE/usr/share/doc/plugtherm-common/README.Debian" <<DOC
 plugtherm-common $VERSION
 
 /etc/plugtherm/*.xml: the Fast DDS profiles (loopback, lan, discovery_client, tcp_edge,
-tcp_gateway; conffiles) that plugtherm-edge and plugtherm-trainer name in their units, and
-plugtherm-dash, the command-line dashboard: plugtherm-dash list shows the agents and trainers.
+tcp_gateway; conffiles) that plugtherm-edge and plugtherm-trainer name in their units,
+plugtherm-dash, the command-line dashboard: plugtherm-dash list shows the agents and trainers,
+and plugtherm-pki (deploy/security/make-pki.sh): the house's DDS-Security files, and a Pi's
+enrolment (request on the Pi, sign on the gateway, install on the Pi) and revocation.
 DOC
 cat > "$COMMON_STAGE/DEBIAN/control" <<CTL
 Package: plugtherm-common
@@ -130,12 +134,13 @@ Multi-Arch: foreign
 Maintainer: $MAINTAINER
 Section: misc
 Priority: optional
-Depends: $DEPENDS
+Depends: $DEPENDS, openssl
 Installed-Size: $(du -sk --exclude=DEBIAN "$COMMON_STAGE" | cut -f1)
 Description: plugtherm learning thermostat: DDS profiles and plugtherm-dash
  What plugtherm-edge and plugtherm-trainer share: the Fast DDS XML profiles
- in /etc/plugtherm and plugtherm-dash, which lists, echoes and times
- plugtherm's DDS topics and reads Transitions Books.
+ in /etc/plugtherm, plugtherm-dash, which lists, echoes and times
+ plugtherm's DDS topics and reads Transitions Books, and plugtherm-pki, which
+ makes the house's DDS-Security files and enrols and revokes devices.
 CTL
 build_deb "$COMMON_STAGE" plugtherm-common
 COMMON_OUT=dist/plugtherm-common_${VERSION}_${ARCH}.deb

@@ -39,6 +39,7 @@ gtest_discover_tests(plugtherm-unit-tests DISCOVERY_TIMEOUT 60)
 
 add_executable(plugtherm-sim-tests
   ../zone_sim/weather/epw_test.cc
+  ../zone_sim/weather/summer_months_test.cc
   ../zone_sim/solar/solar_test.cc
   ../zone_sim/thermal/iso13790_zone_test.cc
   ../zone_sim/building/building_spec_test.cc

@@ -7,6 +7,7 @@ target_link_libraries(plugtherm_toy PUBLIC plugtherm_core plugtherm_season_loop)
 
 add_library(plugtherm_sim STATIC
   weather/epw.cc
+  weather/summer_months.cc
   weather/weather_series.cc
   solar/solar.cc
   building/building_spec.cc

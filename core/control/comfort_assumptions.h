@@ -18,11 +18,14 @@ struct ComfortAssumptions {
   double air_speed_m_s = 0.1;        // still indoor air
   double clothing_winter_clo = 1.0;  // ISO 7730 Annex A winter ensemble
   double clothing_summer_clo = 0.5;  // ISO 7730 Annex A summer ensemble
-  int summer_first_month = 5;        // May..October wear summer clothing (northern hemisphere)
-  int summer_last_month = 10;
+  int summer_first_month = 5;        // May..October wear summer clothing (northern hemisphere);
+  int summer_last_month = 10;        // first > last wraps the year end (the south: 11..4)
 
   // The summer-clothing months, which are also the months a heat pump cools.
-  bool IsSummer(int month) const { return month >= summer_first_month && month <= summer_last_month; }
+  bool IsSummer(int month) const {
+    return summer_first_month <= summer_last_month ? month >= summer_first_month && month <= summer_last_month
+                                                   : month >= summer_first_month || month <= summer_last_month;
+  }
   double ClothingFor(int month) const { return IsSummer(month) ? clothing_summer_clo : clothing_winter_clo; }
   // PMV of the occupants; mean_radiant_c NaN means "use air temperature".
   Result<double> Pmv(double air_c, double rh_pct, double mean_radiant_c, int month) const {

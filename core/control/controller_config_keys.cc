@@ -113,7 +113,12 @@ Status LoadControllerConfig(const std::string& path, ControllerConfig& config) {
 }
 
 Result<ControllerConfig> ControllerConfigFor(ControllerVariant variant, const std::string& path) {
-  ControllerConfig config = PresetConfig(variant);
+  return ControllerConfigOver(PresetConfig(variant), path);
+}
+
+Result<ControllerConfig> ControllerConfigOver(ControllerConfig base, const std::string& path) {
+  const ControllerVariant variant = base.variant;
+  ControllerConfig config = std::move(base);
   if (path.empty()) return config;
   if (Status s = LoadControllerConfig(path, config); !s.ok()) return s;
   if (config.variant != variant)

@@ -25,5 +25,8 @@ Status LoadControllerConfig(const std::string& path, ControllerConfig& config);
 // The variant's preset with the keys of `path` (if not empty) on top; an error if the file's
 // `controller` key names another variant.
 Result<ControllerConfig> ControllerConfigFor(ControllerVariant variant, const std::string& path);
+// The same over `base` (a preset that its caller adjusted, e.g. the simulator's summer months
+// from the climate), so that the file's keys still win.
+Result<ControllerConfig> ControllerConfigOver(ControllerConfig base, const std::string& path);
 
 }  // namespace plugtherm::control

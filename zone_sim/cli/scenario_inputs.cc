@@ -2,6 +2,7 @@
 
 #include "core/control/controller_config_keys.h"
 #include "zone_sim/weather/epw.h"
+#include "zone_sim/weather/summer_months.h"
 
 namespace plugtherm::sim::cli {
 
@@ -33,7 +34,11 @@ Result<ScenarioInputs> LoadScenario(const ScenarioArgs& args) {
 }
 
 Result<control::ControllerConfig> ScenarioInputs::Controller(control::ControllerVariant variant) const {
-  return control::ControllerConfigFor(variant, controller_config);
+  control::ControllerConfig preset = control::PresetConfig(variant);
+  const weather::SummerMonths summer = weather::WarmestHalfYear(weather.epw());
+  preset.comfort.summer_first_month = summer.first;
+  preset.comfort.summer_last_month = summer.last;
+  return control::ControllerConfigOver(std::move(preset), controller_config);
 }
 
 }  // namespace plugtherm::sim::cli

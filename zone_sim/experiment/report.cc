@@ -34,6 +34,9 @@ nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {
   j["precondition_hours"] = o.config.precondition_hours;
   // The building's week when it has one (PlanZones gives it to every controller).
   j["occupancy"] = (o.building->occupied_schedule ? o.building->occupancy.week : o.config.occupancy).ToString();
+  // The summer-clothing months (first > last wraps the year end): the climate's warm half
+  // unless the controller config names them.
+  j["summer_months"] = {o.config.comfort.summer_first_month, o.config.comfort.summer_last_month};
   j["season"] = ToString(o.season);
   j["days"] = o.days > 0 ? std::min(o.days, SeasonDays(o.season)) : SeasonDays(o.season);
   j["zones"] = o.zones;
