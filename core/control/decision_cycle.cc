@@ -128,7 +128,8 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   const float cost = static_cast<float>(StepCost(config_, cost_, t.energy_kwh, t.next_pmv));
   const float target = learning::BellmanTarget(config_.nfq, target_frame_, cost, t.terminal && config_.terminals_end_episodes,
                                                q_next[static_cast<size_t>(next_best)]);
-  d.td_error = target - model_.Evaluate(p.features)[static_cast<size_t>(p.action)];
+  const learning::QValues q_then = p.q && p.generation == model_generation_ ? *p.q : model_.Evaluate(p.features);
+  d.td_error = target - q_then[static_cast<size_t>(p.action)];
   epsilon_.Update(d.td_error);
   stats_.td_squared_sum += d.td_error * d.td_error;
   ++stats_.td_count;
@@ -138,6 +139,7 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
 
 void DecisionCycle::SetModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq) {
   model_ = std::move(model);
+  ++model_generation_;
   target_frame_ = TargetFrameOf(config_, model_, transitions_, trained_up_to_seq, config_.tradeoff);
   model_version_ = version;
   model_trained_up_to_seq_ = trained_up_to_seq;
@@ -252,7 +254,7 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   const Action action = sel.action;
   const SetpointSource source = sel.source;
   setpoint_c_ = ApplyAction(setpoint_c_, action, config_.bounds);
-  pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_, source};
+  pending_ = Pending{now, state, features, action, d.pmv, setpoint_c_, source, q, model_generation_};
   ++stats_.decisions;
   d.setpoint_c = setpoint_c_;
   d.source = source;

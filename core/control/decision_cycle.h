@@ -140,6 +140,11 @@ class DecisionCycle {
     double setpoint_c;
     SetpointSource source;  // kManual: the set-point was a person's
     bool manual() const { return source == SetpointSource::kManual; }
+    // Q of `features` as the decision computed it, under model generation `generation`: the TD
+    // error reuses it while the model is unchanged (the same bits, one evaluation fewer a step).
+    // Not saved: a restored pending step evaluates again.
+    std::optional<learning::QValues> q;
+    uint64_t generation = 0;
   };
 
   DecisionCycle(ControllerConfig config, std::string zone_id, storage::TransitionsBook* book, const Clock* clock,
@@ -167,6 +172,7 @@ class DecisionCycle {
   learning::TargetFrame target_frame_;  // of the batch model_ was trained on
   bool model_trained_ = false;
   uint64_t model_version_ = 0;
+  uint64_t model_generation_ = 0;  // counts SetModel calls (Pending::q)
   int64_t model_trained_up_to_seq_ = 0;
   uint64_t retrain_requests_ = 0;
   LocalSeconds last_retrain_time_ = 0;

@@ -68,10 +68,12 @@ void Mlp::Forward(const Eigen::MatrixXf& inputs, ForwardBuffers& buffers, Eigen:
   }
 }
 
-void Mlp::ForwardOne(const float* input, float* output) const {
+void Mlp::ForwardOne(const float* input, float* output) const { ForwardLayers(0, input, output); }
+
+void Mlp::ForwardLayers(size_t first, const float* input, float* output) const {
   float buf[2][kMaxLayerWidth];
   const float* in = input;
-  for (size_t i = 0; i < layers_.size(); ++i) {
+  for (size_t i = first; i < layers_.size(); ++i) {
     const LayerView& l = layers_[i];
     const bool last = i + 1 == layers_.size();
     float* out = last ? output : buf[i % 2];
@@ -86,6 +88,25 @@ void Mlp::ForwardOne(const float* input, float* output) const {
     if (!last)
       for (int r = 0; r < l.fan_out; ++r) out[r] = std::tanh(out[r]);
     in = out;
+  }
+}
+
+void Mlp::ForwardOneVaryingLast(const float* input, const float* last, int count, float* output) const {
+  const LayerView& first = layers_.front();
+  const float* w = params_.data() + first.weight_offset;
+  float shared[kMaxLayerWidth];
+  for (int r = 0; r < first.fan_out; ++r) shared[r] = params_[first.bias_offset + r];
+  for (int c = 0; c + 1 < first.fan_in; ++c)
+    for (int r = 0; r < first.fan_out; ++r) shared[r] += w[static_cast<ptrdiff_t>(c) * first.fan_out + r] * input[c];
+  const float* w_last = w + static_cast<ptrdiff_t>(first.fan_in - 1) * first.fan_out;
+  for (int i = 0; i < count; ++i) {
+    float* sample_output = output + static_cast<ptrdiff_t>(i) * shape_.outputs;
+    float act[kMaxLayerWidth];
+    float* out = layers_.size() == 1 ? sample_output : act;
+    for (int r = 0; r < first.fan_out; ++r) out[r] = shared[r] + w_last[r] * last[i];
+    if (layers_.size() == 1) continue;
+    for (int r = 0; r < first.fan_out; ++r) out[r] = std::tanh(out[r]);
+    ForwardLayers(1, act, sample_output);
   }
 }
 

@@ -50,6 +50,11 @@ class Mlp {
   void Forward(const Eigen::MatrixXf& inputs, ForwardBuffers& buffers, Eigen::MatrixXf& outputs) const;
   // Outputs for one sample, without heap allocation (layers up to kMaxLayerWidth wide).
   void ForwardOne(const float* input, float* output) const;
+  // ForwardOne of `count` samples that differ in their last input only (an action as an input):
+  // input[0..inputs-2] are shared, last[i] is sample i's last input, outputs go to
+  // output[i * outputs ..]. The first layer's shared part is summed once; each sample gets the
+  // same bits as ForwardOne, whose sums run in the same order.
+  void ForwardOneVaryingLast(const float* input, const float* last, int count, float* output) const;
 
   // Gradient, with respect to every parameter, of
   //   L = scale / 2 * sum over samples j and outputs o of mask(o, j) * (y(o, j) - targets(o, j))^2
@@ -80,6 +85,8 @@ class Mlp {
     int fan_in, fan_out;
   };
   Eigen::Map<const Eigen::MatrixXf> Weights(const LayerView& l) const;
+  // ForwardOne from layer `first` on, `input` the activations entering it.
+  void ForwardLayers(size_t first, const float* input, float* output) const;
   Eigen::Map<const Eigen::VectorXf> Bias(const LayerView& l) const;
 
   MlpShape shape_;

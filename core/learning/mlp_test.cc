@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <gtest/gtest.h>
+#include <vector>
 
 namespace plugtherm::learning {
 namespace {
@@ -111,6 +112,30 @@ TEST(Mlp, EveryKernelGivesTheSameBits) {
     ASSERT_EQ(portable.size(), avx2.size());
     for (Eigen::Index i = 0; i < portable.size(); ++i)
       EXPECT_EQ(std::bit_cast<uint32_t>(portable[i]), std::bit_cast<uint32_t>(avx2[i])) << "parameter " << i;
+  }
+}
+
+// The action-as-input network's three Q values share the features' part of the first layer; each
+// must still be ForwardOne's value, bit for bit (a decision and its replay agree).
+TEST(Mlp, ForwardOneVaryingLastGivesForwardOnesBits) {
+  for (const MlpShape& shape : {MlpShape{8, {10, 10}, 1}, MlpShape{5, {}, 2}, MlpShape{3, {7}, 3}}) {
+    Mlp mlp(shape);
+    Random rng(21);
+    mlp.InitializeRandom(rng);
+    const Eigen::VectorXf x = Eigen::VectorXf::Random(shape.inputs) * 2.0f;
+    const float last[] = {0.0f, 1.0f, -1.0f, 0.37f};
+    std::vector<float> varying(4 * static_cast<size_t>(shape.outputs));
+    mlp.ForwardOneVaryingLast(x.data(), last, 4, varying.data());
+    for (int i = 0; i < 4; ++i) {
+      Eigen::VectorXf in = x;
+      in[shape.inputs - 1] = last[i];
+      std::vector<float> one(static_cast<size_t>(shape.outputs));
+      mlp.ForwardOne(in.data(), one.data());
+      for (int o = 0; o < shape.outputs; ++o)
+        EXPECT_EQ(std::bit_cast<uint32_t>(one[static_cast<size_t>(o)]),
+                  std::bit_cast<uint32_t>(varying[static_cast<size_t>(i * shape.outputs + o)]))
+            << "sample " << i << " output " << o;
+    }
   }
 }
 

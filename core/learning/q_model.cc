@@ -63,10 +63,8 @@ QValues QModel::Evaluate(const FeatureVector& state) const {
     mlp_.ForwardOne(in, q.data());
     return q;
   }
-  for (int a = 0; a < kActionCount; ++a) {
-    in[features_] = kActionCode[a];
-    mlp_.ForwardOne(in, &q[static_cast<size_t>(a)]);
-  }
+  // One output per action code; the features' share of the first layer is summed once.
+  mlp_.ForwardOneVaryingLast(in, kActionCode, kActionCount, q.data());
   return q;
 }
 
