@@ -67,14 +67,16 @@ Action Greedy(const learning::QValues& q, uint8_t allowed) {
   return best;
 }
 
-double RuleTarget(const ControllerConfig& config, LocalSeconds now, double preference) {
-  const double cheap_side = config.comfort.IsSummer(ToCivil(now).month) ? 1.0 : -1.0;
+double RuleTarget(const ControllerConfig& config, LocalSeconds now, double preference, std::optional<bool> cooling) {
+  const bool cools = cooling.value_or(config.comfort.IsSummer(ToCivil(now).month));
+  const double cheap_side = cools ? 1.0 : -1.0;
   return cheap_side * std::pow(config.tradeoff, config.prior_exponent) * (config.comfort_limit - config.guard_band) + preference;
 }
 
 Action RuleMove(const ControllerConfig& config, const learning::StateVector& state, double pmv, double setpoint_c,
-                LocalSeconds now, uint8_t allowed, const ResponseModel* response, double preference) {
-  const double target = RuleTarget(config, now, preference);
+                LocalSeconds now, uint8_t allowed, const ResponseModel* response, double preference,
+                std::optional<bool> cooling) {
+  const double target = RuleTarget(config, now, preference, cooling);
   if (response == nullptr || !response->trained()) {
     Action a = Action::kKeep;
     if (pmv < target - config.prior_deadband) a = Action::kIncrease;
@@ -130,7 +132,7 @@ Selection SelectAction(const ControllerConfig& config, const SelectorInput& in, 
   const uint8_t allowed = PolicyActions(config, in);
   const bool young = InRulePeriod(config, in);
   const ResponseModel* response = !young && config.anticipate ? in.response : nullptr;
-  s.rule_action = RuleMove(config, in.state, in.pmv, in.setpoint_c, in.now, allowed, response, in.preference);
+  s.rule_action = RuleMove(config, in.state, in.pmv, in.setpoint_c, in.now, allowed, response, in.preference, in.cooling);
   const SetpointSource rule_source =
       response != nullptr && response->trained() ? SetpointSource::kModel : SetpointSource::kRule;
   if (young || !config.network_decides) {

@@ -10,6 +10,8 @@
 //   the network, departing from the rule's move only by more than switch_margin.
 #pragma once
 
+#include <optional>
+
 #include <cstdint>
 #include <limits>
 
@@ -41,6 +43,8 @@ struct SelectorInput {
   const ResponseModel* response = nullptr;
   // What the occupants want: the PMV offset of the rule's target (control/occupant_preference.h).
   double preference = 0;
+  // The direction the device last worked in (Observation::cooling); empty: the calendar's.
+  std::optional<bool> cooling;
 };
 
 struct Selection {
@@ -65,10 +69,14 @@ Selection SelectAction(const ControllerConfig& config, const SelectorInput& in, 
 // target, when it beats keeping by more than the margin (by anything outside the dead band);
 // without, the dead band on the predicted PMV, and a move only when predicted to land nearer.
 Action RuleMove(const ControllerConfig& config, const learning::StateVector& state, double pmv, double setpoint_c,
-                LocalSeconds now, uint8_t allowed, const ResponseModel* response, double preference = 0);
+                LocalSeconds now, uint8_t allowed, const ResponseModel* response, double preference = 0,
+                std::optional<bool> cooling = std::nullopt);
 
 // The trade-off's PMV target of the rule at `now`, moved by the occupants' learnt preference.
-double RuleTarget(const ControllerConfig& config, LocalSeconds now, double preference = 0);
+// The cheap side is the warm one while the device cools and the cold one while it heats; with
+// no direction reported, the calendar's (IsSummer: cool).
+double RuleTarget(const ControllerConfig& config, LocalSeconds now, double preference = 0,
+                  std::optional<bool> cooling = std::nullopt);
 
 // The lowest Q among the allowed actions; ties go to the first (keep before a move).
 Action Greedy(const learning::QValues& q, uint8_t allowed);

@@ -100,6 +100,32 @@ TEST(ActionSelector, TheRuleAloneNeverAsksTheNetwork) {
 // own copy of the last one.
 static_assert(static_cast<int>(kLastSetpointSource) == 12, "update LAST_SETPOINT_SOURCE in tests/interop/cyclone_probe.c");
 
+// An energy-minded rule aims at the cheap side of comfort: the cold side while the device heats,
+// the warm side while it cools, whatever the month (a heat pump that both heats and cools cools
+// a sunny room in January; aiming cold there paid twice: BESTEST 900 in Athens, tr = 1, used more
+// energy than a fixed 22 C). Without a report, the calendar's side.
+TEST(ActionSelector, TheCheapSideIsWhereTheDeviceWorks) {
+  ControllerConfig c = PresetConfig(ControllerVariant::kPmvRule);
+  c.tradeoff = 1;
+  const LocalSeconds july = FromCivil(2021, 7, 10, 12);
+  EXPECT_LT(RuleTarget(c, kJan10Noon), 0);
+  EXPECT_GT(RuleTarget(c, july), 0);
+  EXPECT_GT(RuleTarget(c, kJan10Noon, 0, true), 0) << "cooling in January: the warm side is cheap";
+  EXPECT_LT(RuleTarget(c, july, 0, false), 0) << "heating in July: the cold side is cheap";
+  EXPECT_EQ(RuleTarget(c, kJan10Noon, 0, false), RuleTarget(c, kJan10Noon));
+  c.tradeoff = 0;
+  EXPECT_EQ(RuleTarget(c, kJan10Noon, 0, true), 0) << "comfort only aims at neutral either way";
+  // The rule moves with it: a room at PMV -0.3 that is being cooled warms up at tr = 1.
+  c.tradeoff = 1;
+  Random rng(1);
+  SelectorInput in = At(-0.3);
+  in.book_empty = true;
+  in.cooling = true;
+  EXPECT_EQ(SelectAction(c, in, rng).action, Action::kIncrease);
+  in.cooling = false;
+  EXPECT_EQ(SelectAction(c, in, rng).action, Action::kDecrease);
+}
+
 TEST(ActionSelector, EverySourceHasAName) {
   for (int v = 0; v <= static_cast<int>(kLastSetpointSource); ++v)
     EXPECT_STRNE(ToString(static_cast<SetpointSource>(v)), "unknown") << v;

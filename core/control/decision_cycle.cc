@@ -181,6 +181,7 @@ Status DecisionCycle::SetTradeoff(double tradeoff) {
 
 Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> manual_setpoint_c) {
   const LocalSeconds now = clock_->Now();
+  if (obs.cooling) last_cooling_ = obs.cooling;
   const bool occupied = Occupied(now, obs);
   // Before occupancy the heat pump warms the rooms to the set-point the day will start from; no
   // move is chosen and no transition recorded (comfort in an empty room teaches nothing). The
@@ -246,6 +247,7 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   in.guard_away = guard_away_;
   in.response = &response_;
   in.preference = preference_;
+  in.cooling = last_cooling_;
   const Selection sel = SelectAction(config_, in, rng_);
   if (sel.guard_started) {
     guard_hold_until_ = sel.guard_hold_until;
@@ -292,6 +294,7 @@ StateRecord DecisionCycle::SaveState() const {
   r.Put("cycle.guard_hold_until", static_cast<int64_t>(guard_hold_until_));
   r.Put("cycle.guard_away", static_cast<int>(guard_away_));
   r.Put("cycle.setpoint_c", setpoint_c_);
+  r.Put("cycle.last_direction", last_cooling_ ? (*last_cooling_ ? 1 : 0) : -1);
   r.Put("stats.decisions", stats_.decisions);
   r.Put("stats.retrains", stats_.retrains);
   r.Put("stats.terminal_events", stats_.terminal_events);
@@ -334,6 +337,12 @@ Status DecisionCycle::RestoreState(const StateRecord& r) {
   };
   for (const Status& s : got)
     if (!s.ok()) return s;
+  // Records from before directions were kept have none: the calendar's side until the next report.
+  int direction = -1;
+  if (r.Has("cycle.last_direction"))
+    if (Status s = r.Get("cycle.last_direction", direction); !s.ok()) return s;
+  if (direction < -1 || direction > 1)
+    return Status::Corruption(fmt::format("state: cycle.last_direction = {} is not -1, 0 or 1", direction));
   if (has_pending) {
     const Status pending_got[] = {
         r.Get("pending.time", pending_time), r.GetFloats("pending.state", p.state.data(), p.state.size()),
@@ -369,6 +378,7 @@ Status DecisionCycle::RestoreState(const StateRecord& r) {
   if (has_pending) pending_ = p;
   guard_hold_until_ = hold_until;
   guard_away_ = away;
+  last_cooling_ = direction < 0 ? std::nullopt : std::optional<bool>(direction == 1);
   setpoint_c_ = setpoint;
   stats_ = st;
   return Status::Ok();

@@ -41,6 +41,11 @@ struct Observation {
   // Someone is at home, as a presence sensor says: it wins over the schedule (occupancy).
   // Empty: no sensor, or it does not know; the schedule decides.
   std::optional<bool> present;
+  // What the device did in the step just ended, as it reports it (a heat pump's or valve's
+  // running state): true cooling, false heating; empty idle or not reported. The rule's cheap
+  // side follows the last direction reported (a heat pump that both heats and cools may cool on
+  // a sunny winter noon), else the calendar (action_selector.h, RuleTarget).
+  std::optional<bool> cooling;
 };
 
 struct Decision {
@@ -173,6 +178,7 @@ class DecisionCycle {
   bool model_trained_ = false;
   uint64_t model_version_ = 0;
   uint64_t model_generation_ = 0;  // counts SetModel calls (Pending::q)
+  std::optional<bool> last_cooling_;  // Observation::cooling, the last one that was not empty
   int64_t model_trained_up_to_seq_ = 0;
   uint64_t retrain_requests_ = 0;
   LocalSeconds last_retrain_time_ = 0;

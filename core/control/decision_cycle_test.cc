@@ -365,3 +365,34 @@ TEST(DecisionCycle, RejectsBadConfiguration) {
 
 }  // namespace
 }  // namespace plugtherm::control
+
+namespace plugtherm::control {
+namespace {
+
+// The cheap side follows the device's last reported direction, through idle steps and a restart
+// (the state record keeps it), and back when the device heats again.
+TEST(DecisionCycle, TheRuleRemembersWhichWayTheDeviceWorks) {
+  ControllerConfig cfg = PresetConfig(ControllerVariant::kPmvRule);
+  cfg.tradeoff = 1;
+  cfg.learn_warm_up = false;
+  auto book = storage::TransitionsBook::Open(":memory:");
+  ASSERT_TRUE(book.ok());
+  Fixture a(cfg, book->get());
+  Observation o = Comfortable();
+  o.cooling = true;
+  EXPECT_EQ(a.Step(o).action, Action::kIncrease) << "cooled in January at tr = 1: warm up to save cooling";
+  o.cooling.reset();
+  EXPECT_EQ(a.Step(o).action, Action::kIncrease) << "an idle step keeps the last direction";
+  Fixture b(cfg, book->get());
+  b.clock.Set(a.clock.Now());
+  auto record = StateRecord::Parse(a.cycle->SaveState().text());
+  ASSERT_TRUE(record.ok());
+  const Status restored = b.cycle->RestoreState(*record);
+  ASSERT_TRUE(restored.ok()) << restored.ToString();
+  EXPECT_EQ(b.Step(o).action, Action::kIncrease) << "the direction survives a restart";
+  o.cooling = false;
+  EXPECT_EQ(b.Step(o).action, Action::kDecrease) << "heating again: the cold side is cheap";
+}
+
+}  // namespace
+}  // namespace plugtherm::control

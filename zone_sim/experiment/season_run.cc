@@ -39,6 +39,8 @@ struct ZoneRun {
   std::vector<int> people;
   double last_energy = 0;
   double last_running_s = 0;
+  // What the heat pump did in the last step, as a device reports it (Observation::cooling).
+  std::optional<bool> last_cooling;
   Kpis kpis;
   double abs_pmv_sum = 0;
   int64_t over_05 = 0, over_075 = 0;
@@ -156,7 +158,7 @@ Result<std::vector<ZoneRun>> MakeZones(const RunOptions& o, const std::vector<Zo
     zone::Zone zone(b, 21.0);
     if (b.hvac.seasonal) zone.set_mode(o.season == Season::kWinter ? zone::HvacMode::kHeatingOnly : zone::HvacMode::kCoolingOnly);
     zones.push_back(ZoneRun{zone, std::move(controller).value(), DrawPeople(b, drivers, setup.config.seed ^ 0x9e3779b9ULL), 0.0, 0.0,
-                            Kpis{}, 0.0, 0, 0, std::nullopt, setup.config.bounds.Clamp(21.0)});
+                            std::nullopt, Kpis{}, 0.0, 0, 0, std::nullopt, setup.config.bounds.Clamp(21.0)});
     if (o.occupant) zones.back().occupant.emplace(*o.occupant, kYearStart + SeasonStartSecond(o.season));
   }
   return zones;
@@ -187,7 +189,8 @@ class SeasonZones final : public SteppedZones {
     ctx.occupied = config_.IsOccupied(ctx.now);
     ctx.warm_up = config_.IsWarmUp(ctx.now);
     const double radiant = config_.radiant_sensor ? z.zone.mean_radiant_c() : std::numeric_limits<double>::quiet_NaN();
-    ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy};
+    ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy, {},
+                       z.last_cooling};
     ctx.device_running_s = z.last_running_s;
     ctx.zone = &z.zone;
     ctx.drivers = &drivers_;
@@ -218,6 +221,7 @@ class SeasonZones final : public SteppedZones {
     air_[(s + 1) % 2][i] = z.zone.air_c();
     z.last_energy = r.electricity_kwh;
     z.last_running_s = r.running_s;
+    z.last_cooling = r.cooling_w > 0 ? std::optional<bool>(true) : r.heating_w > 0 ? std::optional<bool>(false) : std::nullopt;
     if (warmup) return Status::Ok();
     z.kpis.energy_kwh += r.electricity_kwh;
     const double cost_eur = r.electricity_kwh * PriceEurKwh(d);
