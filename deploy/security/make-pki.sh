@@ -213,14 +213,19 @@ make_house() {  # DIR zones...
   permissions "$dir" sim "zone_state" "$*" "$ALL_TOPICS" "*"
   # Renewed with the certificates, so the list never expires before them.
   if [ -f "$PRIVATE/crl-db/ca.cnf" ]; then write_crl "$dir"; fi
+  give_to_service_user "$dir"
   echo "make-pki.sh: CA, governance and identities edge-{$(echo "$*" | tr ' ' ,)}, trainer, dash, sim in $dir" \
        "(valid $MONTHS months; the CA's key is in $PRIVATE: keep it off the devices)"
 }
 
-request() {  # DIR ZONE
+request() {  # DIR ZONE: the new key waits in key.pem.new, so a renewal leaves the running
+  # identity whole until install puts the new certificate and key in place together
   check_zone "$2"
-  new_key_and_request "edge-$2" "$1/edge-$2" "$1/edge-$2.csr"
-  echo "make-pki.sh: key $1/edge-$2/key.pem (stays here); take $1/edge-$2.csr to the gateway:" \
+  d=$1/edge-$2
+  mkdir -p "$d"
+  openssl ecparam -name prime256v1 -genkey -noout -out "$d/key.pem.new"
+  openssl req -new -key "$d/key.pem.new" -subj "/O=$ORG/CN=edge-$2" -out "$1/edge-$2.csr"
+  echo "make-pki.sh: key $d/key.pem.new (stays here); take $1/edge-$2.csr to the gateway:" \
        "make-pki.sh sign HOUSE_DIR edge-$2.csr OUT"
 }
 
@@ -237,6 +242,8 @@ sign() {  # DIR CSR OUT
   [ -f "$1/governance.p7s" ] || governance "$1"
   cp "$1/edge-$zone/cert.pem" "$1/edge-$zone/permissions.p7s" "$3/edge-$zone/"
   cp "$CA_CERT" "$1/governance.p7s" "$3/"
+  # A list as long-lived as the new certificate (copy it to the other hosts too).
+  if [ -f "$PRIVATE/crl-db/ca.cnf" ]; then write_crl "$1"; fi
   if [ -f "$1/crl.pem" ]; then cp "$1/crl.pem" "$3/"; fi
   echo "make-pki.sh: signed edge-$zone for $MONTHS months; take $3 to the device: make-pki.sh install DIR $3"
 }
@@ -250,22 +257,37 @@ install_bundle() {  # DIR FROM
   [ -n "$ids" ] || fail "$2 holds no edge identity"
   for id in $ids; do
     name=${id##*/}
-    [ -f "$1/$name/key.pem" ] || fail "no key for $name in $1: run make-pki.sh request there first"
+    key=$1/$name/key.pem.new
+    [ -f "$key" ] || key=$1/$name/key.pem
+    [ -f "$key" ] || fail "no key for $name in $1: run make-pki.sh request there first"
     openssl x509 -in "$id/cert.pem" -noout -pubkey > "$1/$name/.cert.pub"
-    openssl pkey -in "$1/$name/key.pem" -pubout > "$1/$name/.key.pub"
+    openssl pkey -in "$key" -pubout > "$1/$name/.key.pub"
     cmp -s "$1/$name/.cert.pub" "$1/$name/.key.pub" || { rm -f "$1/$name/.cert.pub" "$1/$name/.key.pub"; fail "$name's certificate is not for the key in $1"; }
     rm -f "$1/$name/.cert.pub" "$1/$name/.key.pub" "$1/$name.csr"
     cp "$id/cert.pem" "$id/permissions.p7s" "$1/$name/"
+    if [ "$key" != "$1/$name/key.pem" ]; then mv "$key" "$1/$name/key.pem"; fi
   done
   cp "$2/ca.cert.pem" "$2/governance.p7s" "$1/"
   if [ -f "$2/crl.pem" ]; then cp "$2/crl.pem" "$1/"; fi
-  # The packaged units run as the system user plugtherm: it owns the keys it reads.
-  if [ "$(id -u)" -eq 0 ] && id plugtherm >/dev/null 2>&1; then chown -R plugtherm: "$1"; fi
+  paths "$1"; give_to_service_user "$1"
   echo "make-pki.sh: installed $(echo "$ids" | sed 's#.*/##' | tr '\n' ' ')into $1"
 }
 
+give_to_service_user() {  # DIR: the packaged units run as the system user plugtherm, which must
+  # own the keys it reads; the CA's key stays root's
+  if [ "$(id -u)" -eq 0 ] && id plugtherm >/dev/null 2>&1; then
+    chown plugtherm: "$1"
+    set +f
+    for f in "$1"/*; do
+      [ "$f" = "$PRIVATE" ] || chown -R plugtherm: "$f"
+    done
+    set -f
+  fi
+}
+
 write_crl() {  # DIR: DIR/crl.pem from the revocation database, valid as long as a new certificate
-  openssl ca -batch -config "$PRIVATE/crl-db/ca.cnf" -cert "$CA_CERT" -keyfile "$CA_KEY" -gencrl -out "$1/crl.pem" 2>/dev/null ||
+  openssl ca -batch -config "$PRIVATE/crl-db/ca.cnf" -cert "$CA_CERT" -keyfile "$CA_KEY" -gencrl -crldays "$DAYS" \
+    -out "$1/crl.pem" 2>/dev/null ||
     fail "openssl could not write $1/crl.pem"
   chmod 644 "$1/crl.pem"
 }
@@ -287,10 +309,15 @@ crlnumber = $db/crlnumber
 default_md = sha256
 default_crl_days = $DAYS
 CNF
-  openssl ca -batch -config "$db/ca.cnf" -cert "$CA_CERT" -keyfile "$CA_KEY" -revoke "$cert" 2>/dev/null ||
-    fail "openssl could not revoke $cert"
+  serial=$(openssl x509 -in "$cert" -noout -serial | sed 's/^serial=//')
+  # Revoked before: only the list is written again.
+  if ! grep -q "	$serial	" "$db/index.txt"; then
+    openssl ca -batch -config "$db/ca.cnf" -cert "$CA_CERT" -keyfile "$CA_KEY" -revoke "$cert" 2>/dev/null ||
+      fail "openssl could not revoke $cert"
+  fi
   write_crl "$1"
-  echo "make-pki.sh: revoked $2; copy $1/crl.pem into the security folder of every host (valid $DAYS days; revoke again or re-run to renew)"
+  echo "make-pki.sh: revoked $2; copy $1/crl.pem into the security folder of every host (valid $DAYS days," \
+       "as the certificates signed now; a house run, sign or revoke writes it again)"
 }
 
 [ $# -ge 1 ] || usage
