@@ -84,10 +84,10 @@ smime_sign() {  # in.xml out.p7s: S/MIME clear-signed by the CA, as Access-Permi
   openssl smime -sign -text -in "$1" -out "$2" -signer "$CA_CERT" -inkey "$CA_KEY"
 }
 
-new_key_and_request() {  # name dir: dir/key.pem and the request file $3
-  mkdir -p "$2"
-  openssl ecparam -name prime256v1 -genkey -noout -out "$2/key.pem"
-  openssl req -new -key "$2/key.pem" -subj "/O=$ORG/CN=$1" -out "$3"
+new_key_and_request() {  # name key.pem request: a new key for identity `name` and its signing request
+  mkdir -p "$(dirname "$2")"
+  openssl ecparam -name prime256v1 -genkey -noout -out "$2"
+  openssl req -new -key "$2" -subj "/O=$ORG/CN=$1" -out "$3"
 }
 
 sign_request() {  # csr cert.pem: a certificate for the request, from the house's CA
@@ -101,7 +101,7 @@ sign_request() {  # csr cert.pem: a certificate for the request, from the house'
 
 identity() {  # DIR name: key and CA-signed certificate in DIR/name
   csr=$(mktemp)
-  new_key_and_request "$2" "$1/$2" "$csr"
+  new_key_and_request "$2" "$1/$2/key.pem" "$csr"
   sign_request "$csr" "$1/$2/cert.pem"
   rm -f "$csr"
 }
@@ -222,9 +222,7 @@ request() {  # DIR ZONE: the new key waits in key.pem.new, so a renewal leaves t
   # identity whole until install puts the new certificate and key in place together
   check_zone "$2"
   d=$1/edge-$2
-  mkdir -p "$d"
-  openssl ecparam -name prime256v1 -genkey -noout -out "$d/key.pem.new"
-  openssl req -new -key "$d/key.pem.new" -subj "/O=$ORG/CN=edge-$2" -out "$1/edge-$2.csr"
+  new_key_and_request "edge-$2" "$d/key.pem.new" "$1/edge-$2.csr"
   echo "make-pki.sh: key $d/key.pem.new (stays here); take $1/edge-$2.csr to the gateway:" \
        "make-pki.sh sign HOUSE_DIR edge-$2.csr OUT"
 }
