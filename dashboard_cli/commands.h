@@ -12,10 +12,12 @@ namespace plugtherm::dash {
 struct CommonOptions {
   int domain_id = 0;
   std::string profile;
+  std::string link;      // dds::LinkTiming by name; empty: by the profile
   std::string security;  // DDS-Security folder, identity dash; empty: off
 };
 
-Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o);
+// `command_deadline_ms`: dds::NodeOptions's (0: none).
+Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o, int command_deadline_ms = 0);
 
 class TopicTap;
 struct TopicInfo;

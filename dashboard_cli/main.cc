@@ -12,8 +12,8 @@
 
 namespace plugtherm::dash {
 
-Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o) {
-  return dds::Node::Create({o.domain_id, "plugtherm-dash", o.profile, o.security, dds::kDashIdentity});
+Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o, int command_deadline_ms) {
+  return dds::Node::Create({o.domain_id, "plugtherm-dash", o.profile, o.security, dds::kDashIdentity, {}, {}, command_deadline_ms, o.link});
 }
 
 Result<OpenedTap> OpenTap(const CommonOptions& o, const std::string& name, const std::string& zone) {
@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.add_option("--domain", common->domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(plugtherm::dds::kDomainIdFlag);
   app.add_option("--profile", common->profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
+  app.add_option("--link", common->link, "DDS timing preset: loopback, lan or wifi (default: lan with a profile, else loopback)");
   app.add_option("--security", common->security, "DDS-Security folder, identity dash (deploy/security/make-pki.sh)");
   RegisterList(app, common);
   RegisterEcho(app, common);

@@ -30,7 +30,8 @@ Result<TapFunctions> OpenAs(dds::Node& node, const std::string& zone, bool watch
     auto it = writers->find(z);
     return it != writers->end() && r->WriterAlive(it->second);
   };
-  return TapFunctions{std::move(poll), std::move(alive)};
+  AliveFunction late = [r](const std::string& z) { return r->Late(z); };
+  return TapFunctions{std::move(poll), std::move(alive), std::move(late)};
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ using AliveFunction = std::function<bool(const std::string& zone)>;
 struct TapFunctions {
   PollFunction poll;
   AliveFunction alive;
+  AliveFunction late;  // dds::Reader::Late
 };
 
 // One row of dds::TopicTraits, and how to read its samples as JSON.
@@ -47,6 +48,9 @@ class TopicTap {
   // before any sample.
   // A tap opened without `watch` always says false.
   bool ZoneWriterAlive(const std::string& zone) const { return fns_.alive(zone); }
+  // Whether `zone`'s samples are overdue: a `watch` tap on a node with a command deadline, on
+  // setpoint (dds::Reader::Late); any other says false.
+  bool ZoneLate(const std::string& zone) const { return fns_.late(zone); }
 
  private:
   TapFunctions fns_;

@@ -1,10 +1,13 @@
 #include "edge_agent/agent_config.h"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <sys/stat.h>
 
 #include "core/control/controller_config_keys.h"
+#include "core/dds/dds_node.h"
 #include "core/dds/domain.h"
+#include "core/dds/qos_presets.h"
 #include "core/dds/security.h"
 #include "core/util/range_check.h"
 #include "core/util/zone_id.h"
@@ -21,6 +24,7 @@ Status LoadAgentConfig(const std::string& path, AgentConfig& c) {
   k.Get("zone_id", c.zone_id);
   k.Get("domain_id", c.domain_id);
   k.Get("profile_file", c.profile_file);
+  k.Get("dds_link", c.dds_link);
   k.Get("security_dir", c.security_dir);
   k.Get("state_dir", c.state_dir);
   k.Get("trainer", trainer);
@@ -36,6 +40,15 @@ Status LoadAgentConfig(const std::string& path, AgentConfig& c) {
   return Status::Ok();
 }
 
+int SetpointDeadlineMs(const AgentConfig& c) {
+  if (c.lockstep) return 0;
+  bool timer = false;  // as ReadingSet::DrivesSteps
+  for (const ReadingSourceConfig& r : c.home.readings) timer = timer || r.reading == control::Reading::kIndoorC;
+  const double step_s = timer && c.home.step_every_s > 0 ? c.home.step_every_s : c.controller.period_s;
+  const double ms = (c.stale_periods + 1) * step_s * 1000.0;
+  return static_cast<int>(std::min(ms, static_cast<double>(dds::kMaxCommandDeadlineMs)));
+}
+
 Status ValidateAgentConfig(const AgentConfig& c) {
   if (Status s = ValidateZoneId(c.zone_id); !s.ok()) return Status::InvalidArgument("edge: " + s.message());
   if (Status s = CheckRanges({dds::DomainIdRange(c.domain_id),
@@ -44,6 +57,8 @@ Status ValidateAgentConfig(const AgentConfig& c) {
                              "edge");
       !s.ok())
     return s;
+  if (!c.dds_link.empty())
+    if (auto link = dds::LinkTimingNamed(c.dds_link, "edge: dds_link"); !link.ok()) return link.status();
   if (Status s = dds::CheckSecurityDir(c.security_dir, dds::EdgeIdentity(c.zone_id), "edge: security_dir"); !s.ok()) return s;
   if (Status s = control::ValidateControllerConfig(c.controller); !s.ok()) return Status::InvalidArgument("edge: " + s.message());
   if (Status s = ValidateHomeConfig(c.home); !s.ok()) return s;

@@ -56,6 +56,7 @@ struct AgentConfig {
   std::string zone_id;
   int domain_id = 0;
   std::string profile_file;       // Fast DDS XML profile; empty: loopback default
+  std::string dds_link;           // dds::LinkTiming by name (loopback, lan, wifi); empty: by the profile
   std::string security_dir;       // DDS-Security files (deploy/security/make-pki.sh); empty: off
   std::string state_dir = ".";    // book.sqlite and models.sqlite live here
   TrainerMode trainer = TrainerMode::kEmbedded;
@@ -67,6 +68,14 @@ struct AgentConfig {
   control::ControllerConfig controller = control::PresetConfig(control::ControllerVariant::kNfq);
   HomeConfig home;
 };
+
+// The Setpoint deadline this agent offers on DDS, in milliseconds (dds::NodeOptions::
+// command_deadline_ms). The agent answers every step (each [readings] step_every_s when its own
+// indoor reading drives the steps, else each ZoneState, every period_s) and, hearing no reading,
+// holds after stale_periods steps and then every period: a Setpoint leaves at least every
+// stale_periods + 1 steps. 0 in lockstep, whose time is the simulator's (it waits for each
+// step's Setpoint itself). A device on DDS asks for no less (or it hears nothing).
+int SetpointDeadlineMs(const AgentConfig& config);
 
 // Reads `path` into `config` (keys not in the file keep their values).
 Status LoadAgentConfig(const std::string& path, AgentConfig& config);

@@ -1,5 +1,6 @@
 #include "edge_agent/agent_config.h"
 #include "core/control/learning_digest.h"
+#include "core/dds/dds_node.h"
 
 #include <cmath>
 #include <filesystem>
@@ -203,6 +204,7 @@ TEST(AgentConfig, EveryBadValueIsRefusedByName) {
       {zone + "tradeoff = nan", "tradeoff"},
       {zone + "seed = -1", "seed"},
       {zone + "stale_periods = 0", "stale_periods"},
+      {zone + "dds_link = \"wlan\"", "dds_link 'wlan' is not a link (one of: loopback, lan, wifi)"},
       {zone + "nfq_epochs = 2.5", "nfq_epochs"},
       {zone + "security_dir = \"/nonexistent/plugtherm-security\"", "security_dir"},
       {"zone_id = \"a'b\"", "zone_id"},
@@ -214,6 +216,7 @@ TEST(AgentConfig, EveryBadValueIsRefusedByName) {
     EXPECT_NE(s.message().find(c.named), std::string::npos) << c.toml << ": " << s.message();
   }
   EXPECT_TRUE(LoadAndValidate(zone).ok());
+  EXPECT_TRUE(LoadAndValidate(zone + "dds_link = \"wifi\"").ok());
 }
 
 TEST(AgentConfig, FlagValuesPassTheSameRule) {
@@ -236,6 +239,28 @@ TEST(AgentConfig, FlagValuesPassTheSameRule) {
   bad.security_dir = "/nonexistent/plugtherm-security";  // --security: names the missing file
   EXPECT_NE(ValidateAgentConfig(bad).message().find("/nonexistent/plugtherm-security/ca.cert.pem"), std::string::npos)
       << ValidateAgentConfig(bad).message();
+  bad = c;
+  bad.dds_link = "wlan";  // --link
+  EXPECT_NE(ValidateAgentConfig(bad).message().find("dds_link 'wlan'"), std::string::npos);
+}
+
+// The deadline follows the step the agent keeps: its period, its own timer when its indoor
+// reading drives the steps, none in lockstep; one more step than the readings may go stale.
+TEST(AgentConfig, TheSetpointDeadlineIsOneStepPastTheStaleLimit) {
+  AgentConfig c;
+  EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1) * 600 * 1000);
+  c.home.step_every_s = 1;
+  EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1) * 600 * 1000);  // no indoor reading: the ZoneStates' pace
+  ReadingSourceConfig indoor;
+  indoor.reading = control::Reading::kIndoorC;
+  c.home.readings.push_back(indoor);
+  EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1) * 1000);
+  c.stale_periods = 1000;
+  c.controller.period_s = 3600;
+  c.home.readings.clear();
+  EXPECT_EQ(SetpointDeadlineMs(c), dds::kMaxCommandDeadlineMs);
+  c.lockstep = true;
+  EXPECT_EQ(SetpointDeadlineMs(c), 0);
 }
 
 }  // namespace

@@ -102,7 +102,8 @@ Status EdgeAgent::Start() {
   registry_ = std::move(stores->registry);
 
   auto node = dds::Node::Create({config_.domain_id, "plugtherm-edge/" + config_.zone_id, config_.profile_file, config_.security_dir,
-                                 dds::EdgeIdentity(config_.zone_id), {config_.zone_id}, {config_.zone_id}});
+                                 dds::EdgeIdentity(config_.zone_id), {config_.zone_id}, {config_.zone_id},
+                                 SetpointDeadlineMs(config_), config_.dds_link});
   if (!node.ok()) return node.status();
   node_ = std::move(node).value();
   const std::string& zone = config_.zone_id;

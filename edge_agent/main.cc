@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   uint64_t seed = 0;
   int precondition = 0;
   std::string occupancy;
-  std::string state_dir, profile, security;
+  std::string state_dir, profile, security, link;
   bool lockstep = false;
   using plugtherm::cli::kCount;
   using plugtherm::cli::kFiniteNumber;
@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   app.add_option("--zone", zone, "zone id (key zone_id)");
   app.add_option("--domain", domain, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(plugtherm::dds::kDomainIdFlag);
   app.add_option("--profile", profile, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
+  app.add_option("--link", link, "DDS timing preset: loopback, lan or wifi (key dds_link; default: lan with a profile, else loopback)");
   app.add_option("--security", security, "DDS-Security folder, identity edge-<zone> (key security_dir; deploy/security/make-pki.sh)");
   app.add_option("--state-dir", state_dir, "where book.sqlite and models.sqlite live");
   app.add_option("--trainer", trainer, "embedded or remote")->check(CLI::IsMember({"embedded", "remote"}));
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
   if (!zone.empty()) config.zone_id = zone;
   if (domain >= 0) config.domain_id = domain;
   if (!profile.empty()) config.profile_file = profile;
+  if (!link.empty()) config.dds_link = link;
   if (!state_dir.empty()) config.state_dir = state_dir;
   if (!security.empty()) config.security_dir = security;
   if (!trainer.empty()) config.trainer = trainer == "remote" ? plugtherm::edge::TrainerMode::kRemote : plugtherm::edge::TrainerMode::kEmbedded;

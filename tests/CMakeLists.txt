@@ -157,7 +157,8 @@ target_link_libraries(plugtherm-crossarch PRIVATE plugtherm_core)
 
 add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc ../edge_agent/sources/reading_set_test.cc ../edge_agent/sources/running_state_test.cc ../edge_agent/sources/presence_test.cc ../edge_agent/sources/price_test.cc
   ../edge_agent/outputs/setpoint_sink_test.cc ../edge_agent/home_assistant/commands_test.cc
-  ../edge_agent/home_assistant/user_settings_test.cc ../edge_agent/home_assistant/hvac_action_test.cc ../edge_agent/safety/safety_guard_test.cc ../core/dds/conversions_test.cc ../core/dds/topics_test.cc)
+  ../edge_agent/home_assistant/user_settings_test.cc ../edge_agent/home_assistant/hvac_action_test.cc ../edge_agent/safety/safety_guard_test.cc ../core/dds/conversions_test.cc ../core/dds/topics_test.cc
+  ../core/dds/qos_presets_test.cc)
 target_link_libraries(plugtherm-edge-tests PRIVATE plugtherm_edge GTest::gtest_main)
 target_compile_definitions(plugtherm-edge-tests PRIVATE PLUGTHERM_EDGE_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.example.toml"
   PLUGTHERM_EDGE_HOME_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.home.example.toml")
@@ -172,8 +173,9 @@ add_executable(plugtherm-home-tests integration/home_mqtt_test.cc integration/mq
 target_include_directories(plugtherm-home-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(plugtherm-home-tests PRIVATE plugtherm_edge plugtherm_sim_distributed GTest::gtest_main)
 target_compile_definitions(plugtherm-home-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TARGET_FILE:plugtherm-edge>"
-  PLUGTHERM_SIM_BIN="$<TARGET_FILE:plugtherm-sim>" PLUGTHERM_SIM_DATA="${PROJECT_SOURCE_DIR}/zone_sim/data")
-add_dependencies(plugtherm-home-tests plugtherm-edge plugtherm-sim plugtherm-trainer)
+  PLUGTHERM_SIM_BIN="$<TARGET_FILE:plugtherm-sim>" PLUGTHERM_SIM_DATA="${PROJECT_SOURCE_DIR}/zone_sim/data"
+  PLUGTHERM_DASH_BIN="$<TARGET_FILE:plugtherm-dash>")
+add_dependencies(plugtherm-home-tests plugtherm-edge plugtherm-sim plugtherm-trainer plugtherm-dash)
 gtest_discover_tests(plugtherm-home-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
 set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.lockstep_security integration.trainer_kill integration.agent_kill
   PROPERTIES RUN_SERIAL TRUE)

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "plugtherm-trainer " PLUGTHERM_VERSION);
   app.add_option("--domain", config.domain_id, "DDS domain id (default: PLUGTHERM_DOMAIN_ID or 0)")->check(plugtherm::dds::kDomainIdFlag);
   app.add_option("--profile", config.profile_file, "Fast DDS XML profile (default: FASTRTPS_DEFAULT_PROFILES_FILE or loopback)");
+  app.add_option("--link", config.link, "DDS timing preset: loopback, lan or wifi (default: lan with a profile, else loopback)");
   app.add_option("--security", config.security_dir, "DDS-Security folder, identity trainer (deploy/security/make-pki.sh)");
   app.add_option("--state-dir", config.state_dir, "where book.sqlite and models.sqlite live");
   app.add_option("--workers", config.workers, "zones trained at once")->check(CLI::Range(1, 64));

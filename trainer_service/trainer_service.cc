@@ -23,6 +23,8 @@ TrainerService::TrainerService(TrainerConfig config)
 Result<std::unique_ptr<TrainerService>> TrainerService::Create(const TrainerConfig& config) {
   if (config.workers < 1 || config.workers > 64) return Status::InvalidArgument("trainer: workers outside 1..64");
   if (Status s = control::ValidateControllerConfig(config.controller); !s.ok()) return Status::InvalidArgument("trainer: " + s.message());
+  if (!config.link.empty())
+    if (auto link = dds::LinkTimingNamed(config.link, "trainer: --link"); !link.ok()) return link.status();
   std::unique_ptr<TrainerService> t(new TrainerService(config));
   if (Status s = t->Start(); !s.ok()) return s;
   return t;
@@ -44,7 +46,8 @@ Status TrainerService::Start() {
   registry_ = std::move(stores->registry);
   faults_ = FaultPoints::FromEnvironment("PLUGTHERM_TRAINER_FAULTS", "trainer", config_.state_dir);
   if (!faults_.empty()) book_->SetBeforeCommitHook([this](int64_t seq) { faults_.At("book", seq); });
-  auto node = dds::Node::Create({config_.domain_id, "plugtherm-trainer", config_.profile_file, config_.security_dir, dds::kTrainerIdentity});
+  auto node = dds::Node::Create({config_.domain_id, "plugtherm-trainer", config_.profile_file, config_.security_dir, dds::kTrainerIdentity,
+                                 {}, {}, 0, config_.link});
   if (!node.ok()) return node.status();
   node_ = std::move(node).value();
   auto ts = node_->MakeReader<msg::Transition>();

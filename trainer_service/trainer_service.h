@@ -29,6 +29,7 @@ namespace plugtherm::trainer {
 struct TrainerConfig {
   int domain_id = 0;
   std::string profile_file;
+  std::string link;          // dds::LinkTiming by name; empty: lan with a profile, else loopback
   std::string security_dir;  // DDS-Security folder (identity "trainer"); empty: off
   std::string state_dir = ".";
   int workers = 2;

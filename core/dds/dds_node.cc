@@ -15,6 +15,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -40,8 +41,10 @@ std::string GuidText(const eprosima::fastrtps::rtps::GUID_t& guid) {
   return text.str();
 }
 
-// The writers whose liveliness a reader has seen asserted and not lost, by GUID.
-class AliveWriters final : public fdds::DataReaderListener {
+// What a watch reader learns of its writers: whose liveliness it has seen asserted and not lost
+// (by GUID), and which zones' samples are overdue (its requested deadline passed without one).
+// Fast DDS names the overdue instance by handle; Take tells which zone a handle is.
+class WriterWatch final : public fdds::DataReaderListener {
  public:
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus& s) override {
     const std::string guid = GuidText(eprosima::fastrtps::rtps::iHandle2GUID(s.last_publication_handle));
@@ -49,21 +52,37 @@ class AliveWriters final : public fdds::DataReaderListener {
     if (s.alive_count_change > 0) alive_.insert(guid);
     if (s.alive_count_change < 0 || s.not_alive_count_change > 0) alive_.erase(guid);
   }
+  void on_requested_deadline_missed(fdds::DataReader*, const fdds::RequestedDeadlineMissedStatus& s) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    auto it = zone_of_.find(s.last_instance_handle);
+    if (it != zone_of_.end()) late_.insert(it->second);
+  }
+  void Heard(const fdds::InstanceHandle_t& instance, const std::string& zone) {
+    std::lock_guard<std::mutex> lock(mu_);
+    zone_of_[instance] = zone;
+    late_.erase(zone);
+  }
   bool Alive(const std::string& guid) const {
     std::lock_guard<std::mutex> lock(mu_);
     return alive_.count(guid) > 0;
+  }
+  bool Late(const std::string& zone) const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return late_.count(zone) > 0;
   }
 
  private:
   mutable std::mutex mu_;
   std::set<std::string> alive_;
+  std::map<fdds::InstanceHandle_t, std::string> zone_of_;
+  std::set<std::string> late_;
 };
 
 struct ReaderEntity {
   fdds::DataReader* reader;
   const WriterScopes* scopes;  // null with security off
   // A watch reader's only (MakeWatchReader); outlives the reader: ~Node::Impl deletes readers first.
-  std::unique_ptr<AliveWriters> alive;
+  std::unique_ptr<WriterWatch> watch;
 };
 
 // Content filters read fields through the types' TypeObjects, on the reader's side and on the
@@ -169,6 +188,7 @@ struct Node::Impl {
   std::vector<std::unique_ptr<detail::WriterEntity>> writers;
   std::vector<std::unique_ptr<detail::ReaderEntity>> readers;
   LinkTiming timing = kLoopbackTiming;
+  int command_deadline_ms = 0;
   // Security on only: the participant's listener (~Impl deletes the participant first).
   std::unique_ptr<WriterScopes> scopes;
 
@@ -186,6 +206,8 @@ Node::~Node() = default;
 
 Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
   if (Status s = ValidateDomainId(options.domain_id); !s.ok()) return s;
+  if (options.command_deadline_ms < 0 || options.command_deadline_ms > kMaxCommandDeadlineMs)
+    return Status::InvalidArgument(fmt::format("dds: command_deadline_ms {} is outside 0..{}", options.command_deadline_ms, kMaxCommandDeadlineMs));
   auto profile_qos = ParticipantQos(options);
   if (!profile_qos.ok()) return profile_qos.status();
   fdds::DomainParticipantQos qos = *profile_qos;
@@ -194,6 +216,12 @@ Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
   detail::RegisterTypeObjects();
   auto impl = std::make_unique<Impl>();
   impl->timing = ProfileOf(options).empty() ? kLoopbackTiming : kLanTiming;
+  if (!options.link.empty()) {
+    auto timing = LinkTimingNamed(options.link, "dds: link");
+    if (!timing.ok()) return timing.status();
+    impl->timing = *timing;
+  }
+  impl->command_deadline_ms = options.command_deadline_ms;
   if (!options.security_dir.empty()) {
     Status s = ApplySecurity(options.security_dir, options.identity, options.write_partitions, options.read_partitions, qos, publisher_qos, subscriber_qos);
     if (!s.ok()) return s;
@@ -249,7 +277,7 @@ Result<fdds::Topic*> Node::Impl::TopicFor(const std::string& name, fdds::TopicDa
 Result<detail::WriterEntity*> Node::Impl::NewWriter(const std::string& topic, fdds::TopicDataType* type, QosPreset preset) {
   auto t = TopicFor(topic, type);
   if (!t.ok()) return t.status();
-  fdds::DataWriter* w = publisher->create_datawriter(*t, WriterQos(preset, timing));
+  fdds::DataWriter* w = publisher->create_datawriter(*t, WriterQos(preset, timing, command_deadline_ms));
   if (w == nullptr) return Status::Internal("dds: cannot create a writer on " + topic);
   writers.push_back(std::make_unique<detail::WriterEntity>(detail::WriterEntity{w}));
   return writers.back().get();
@@ -266,11 +294,12 @@ Result<detail::ReaderEntity*> Node::Impl::NewReader(const std::string& topic, fd
     description = *f;
   }
   // Only a watch reader listens: the agents' readers on the decision path get no callbacks.
-  auto alive = watch ? std::make_unique<detail::AliveWriters>() : nullptr;
-  fdds::DataReader* r = subscriber->create_datareader(description, ReaderQos(preset, watch), alive.get(),
-                                                      watch ? fdds::StatusMask::liveliness_changed() : fdds::StatusMask::none());
+  auto listener = watch ? std::make_unique<detail::WriterWatch>() : nullptr;
+  const fdds::StatusMask mask = watch ? fdds::StatusMask::liveliness_changed() << fdds::StatusMask::requested_deadline_missed()
+                                      : fdds::StatusMask::none();
+  fdds::DataReader* r = subscriber->create_datareader(description, ReaderQos(preset, watch, command_deadline_ms), listener.get(), mask);
   if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + description->get_name());
-  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r, scopes.get(), std::move(alive)}));
+  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r, scopes.get(), std::move(listener)}));
   return readers.back().get();
 }
 
@@ -339,6 +368,7 @@ bool Reader<T>::Take(T& out, std::string& writer) {
     if (!info.valid_data) continue;
     if (scopes != nullptr && !scopes->Allows(info.sample_identity.writer_guid(), out.zone_id())) continue;
     writer = detail::GuidText(info.sample_identity.writer_guid());
+    if (entity_->watch != nullptr) entity_->watch->Heard(info.instance_handle, out.zone_id());
     return true;
   }
   return false;
@@ -352,7 +382,12 @@ bool Reader<T>::Wait(std::chrono::milliseconds timeout) {
 
 template <typename T>
 bool Reader<T>::WriterAlive(const std::string& writer) const {
-  return entity_->alive != nullptr && entity_->alive->Alive(writer);
+  return entity_->watch != nullptr && entity_->watch->Alive(writer);
+}
+
+template <typename T>
+bool Reader<T>::Late(const std::string& zone) const {
+  return entity_->watch != nullptr && entity_->watch->Late(zone);
 }
 
 template <typename T>

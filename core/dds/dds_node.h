@@ -32,7 +32,17 @@ struct NodeOptions {
   std::string identity;
   std::vector<std::string> write_partitions;
   std::vector<std::string> read_partitions;
+  // The Setpoint deadline in milliseconds (0: none; at most kMaxCommandDeadlineMs): this node's
+  // Setpoint writers promise a sample of each zone at least that often, and its Setpoint readers
+  // ask for one. DDS matches a reader only with writers promising at least as often as it asks,
+  // so a device asks for no less than its agent offers (edge::SetpointDeadlineMs).
+  int command_deadline_ms = 0;
+  // The link's timing preset by name (LinkTiming: loopback, lan, wifi); empty: loopback without
+  // a profile, lan with one.
+  std::string link;
 };
+
+inline constexpr int kMaxCommandDeadlineMs = 7 * 24 * 3600 * 1000;
 
 namespace detail {
 struct WriterEntity;  // a Fast DDS DataWriter, owned by its Node
@@ -70,6 +80,11 @@ class Reader {
   // has stopped announcing itself for its discovery lease (killed, frozen or cut off; LinkTiming).
   // Only a reader from Node::MakeWatchReader watches; any other's answer is false.
   bool WriterAlive(const std::string& writer) const;
+  // Whether `zone`'s latest sample is older than the node's command deadline: set when the
+  // deadline passes without a sample of a zone this reader has taken before, cleared by the
+  // zone's next Take. Only a watch reader of a node with a command deadline tells; any other's
+  // answer is false.
+  bool Late(const std::string& zone) const;
 
  private:
   friend class Node;
@@ -95,7 +110,8 @@ class Node {
   Result<Reader<T>> MakeZoneReader(const std::string& zone_id);
   // A reader that also watches its writers' liveliness (Reader::WriterAlive; a plain reader's
   // says false). It requests a finite lease, so it matches only writers that offer one: every
-  // plugtherm writer does (LinkTiming), another vendor's default writer does not.
+  // plugtherm writer does (LinkTiming), another vendor's default writer does not. On Setpoint, a
+  // node with a command deadline also tells a zone whose agent stopped deciding (Reader::Late).
   template <typename T>
   Result<Reader<T>> MakeWatchReader();
 

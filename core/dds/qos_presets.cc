@@ -1,10 +1,22 @@
 #include "core/dds/fastdds_qos.h"
 
+#include <algorithm>
+#include <fmt/format.h>
+
 namespace plugtherm::dds {
 namespace fdds = eprosima::fastdds::dds;
 namespace {
 
 constexpr int32_t kTrainingSamplesPerZone = 20000;  // > 4 months of 10-minute steps unacknowledged
+
+eprosima::fastrtps::Duration_t Ms(int v) {
+  return eprosima::fastrtps::Duration_t(v / 1000, static_cast<uint32_t>(v % 1000) * 1000000u);
+}
+
+template <typename Qos>
+void ApplyDeadline(QosPreset p, int deadline_ms, Qos& q) {
+  if (p == QosPreset::kCommand && deadline_ms > 0) q.deadline().period = Ms(deadline_ms);
+}
 
 template <typename Qos>
 void Apply(QosPreset p, Qos& q) {
@@ -24,6 +36,15 @@ void Apply(QosPreset p, Qos& q) {
 
 }  // namespace
 
+Result<LinkTiming> LinkTimingNamed(const std::string& name, const std::string& what) {
+  std::string names;
+  for (const LinkTiming& t : kLinkTimings) {
+    if (name == t.name) return t;
+    names += fmt::format("{}{}", names.empty() ? "" : ", ", t.name);
+  }
+  return Status::InvalidArgument(fmt::format("{} '{}' is not a link (one of: {})", what, name, names));
+}
+
 const char* ToString(QosPreset p) {
   switch (p) {
     case QosPreset::kLatestState: return "latest_state (reliable, volatile, keep_last 1)";
@@ -35,28 +56,31 @@ const char* ToString(QosPreset p) {
   return "unknown";
 }
 
-fdds::DataWriterQos WriterQos(QosPreset p, const LinkTiming& timing) {
+fdds::DataWriterQos WriterQos(QosPreset p, const LinkTiming& timing, int deadline_ms) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
   Apply(p, q);
-  auto ms = [](int v) { return eprosima::fastrtps::Duration_t(v / 1000, static_cast<uint32_t>(v % 1000) * 1000000u); };
+  ApplyDeadline(p, deadline_ms, q);
   // A sample lost in a burst (64 zones answering one step) is repaired after the next
   // heartbeat: 3 s by Fast DDS's default, far less here, so a lockstep run does not stall on one
   // lost packet.
-  q.reliable_writer_qos().times.heartbeatPeriod = ms(timing.heartbeat_ms);
+  q.reliable_writer_qos().times.heartbeatPeriod = Ms(timing.heartbeat_ms);
   q.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 1000000);
   q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
-  q.liveliness().lease_duration = ms(timing.liveliness_lease_ms);
-  q.liveliness().announcement_period = ms(timing.liveliness_lease_ms / 3);
+  q.liveliness().lease_duration = Ms(timing.liveliness_lease_ms);
+  q.liveliness().announcement_period = Ms(timing.liveliness_lease_ms / 3);
   return q;
 }
 
-fdds::DataReaderQos ReaderQos(QosPreset p, bool watch) {
+fdds::DataReaderQos ReaderQos(QosPreset p, bool watch, int deadline_ms) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
   Apply(p, q);
+  ApplyDeadline(p, deadline_ms, q);
   if (watch) {
-    // Compatible with every writer's offered lease (at most the LAN's); a dead writer shows within it.
+    // Compatible with every writer's offered lease (at most the longest link's); a dead writer shows within its own.
+    int longest = 0;
+    for (const LinkTiming& t : kLinkTimings) longest = std::max(longest, t.liveliness_lease_ms);
     q.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
-    q.liveliness().lease_duration = eprosima::fastrtps::Duration_t(kLanTiming.liveliness_lease_ms / 1000, 0);
+    q.liveliness().lease_duration = Ms(longest);
   }
   return q;
 }

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "core/control/comfort_assumptions.h"
+#include "core/dds/dds_node.h"
 #include "core/storage/transitions_book.h"
 #include "edge_agent/mqtt/mqtt_client.h"
 #include "tests/integration/mosquitto_broker.h"
@@ -333,6 +334,55 @@ TEST_F(HomeMqtt, HoldsThroughAVanishedSensorAndABrokerRestart) {
 
   kill(agent_->pid(), SIGKILL);
   EXPECT_TRUE(ha_->WaitFor(Topic("/availability"), [](const std::string& p) { return p == "offline"; }, 90));
+}
+
+// A device on DDS that asks for the agent's Setpoint deadline (steps every 1 s and readings stale
+// after 3: a Setpoint at least every 4 s, edge::SetpointDeadlineMs) is told when the agent stops
+// deciding (frozen by SIGSTOP; its discovery lease on loopback is 20 s), and on time again once
+// the agent runs; `plugtherm-dash watch --deadline 4` shows the agent late, then alive.
+TEST_F(HomeMqtt, ADeviceOnDdsSeesItsAgentStopDeciding) {
+  dds::NodeOptions o;
+  o.domain_id = kDomain;
+  o.name = "test-device";
+  o.command_deadline_ms = 4000;
+  auto device = dds::Node::Create(o);
+  ASSERT_TRUE(device.ok()) << device.status().ToString();
+  auto setpoints = (*device)->MakeWatchReader<msg::Setpoint>();
+  ASSERT_TRUE(setpoints.ok());
+  bool heard = false;
+  auto until = [&](const std::function<bool()>& done, int seconds) {
+    const auto end = Clock::now() + std::chrono::seconds(seconds);
+    msg::Setpoint sp;
+    while (Clock::now() < end) {
+      while (setpoints->Take(sp)) heard = heard || sp.zone_id() == kZone;
+      if (done()) return true;
+      setpoints->Wait(std::chrono::milliseconds(50));
+    }
+    return false;
+  };
+  // The dashboard's last line for the zone ends in `state`.
+  const std::filesystem::path watch_out = dir_ / "watch.txt";
+  auto dash_says = [&](const std::string& state) {
+    std::ifstream in(watch_out);
+    std::string line, last;
+    while (std::getline(in, line))
+      if (line.rfind(std::string(kZone) + " ", 0) == 0) last = line;
+    return last.size() >= state.size() && last.compare(last.size() - state.size(), state.size(), state) == 0;
+  };
+  StartAgent(4);
+  sim::distributed::ChildProcess dash("plugtherm-dash", {PLUGTHERM_DASH_BIN, "--domain", std::to_string(kDomain), "watch",
+                                                         "--deadline", "4", "--timeout", "60"}, watch_out.string());
+  ASSERT_TRUE(dash.Start().ok());
+  ASSERT_TRUE(until([&] { return heard && dash_says(" alive"); }, 30)) << Log();
+  EXPECT_FALSE(setpoints->Late(kZone));
+  ASSERT_EQ(kill(agent_->pid(), SIGSTOP), 0);
+  const auto frozen = Clock::now();
+  EXPECT_TRUE(until([&] { return setpoints->Late(kZone); }, 15));
+  RecordProperty("late_after_ms", static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - frozen).count()));
+  EXPECT_TRUE(until([&] { return dash_says(" late"); }, 10));
+  ASSERT_EQ(kill(agent_->pid(), SIGCONT), 0);
+  EXPECT_TRUE(until([&] { return !setpoints->Late(kZone); }, 15)) << Log();
+  EXPECT_TRUE(until([&] { return dash_says(" alive"); }, 10));
 }
 
 // A sensor that dies does not leave the heat pump on a stale set-point for ever: after
