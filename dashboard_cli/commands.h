@@ -17,7 +17,7 @@ struct CommonOptions {
 };
 
 // `command_deadline_ms`: dds::NodeOptions's (0: none).
-Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o, int command_deadline_ms = 0);
+Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o, int64_t command_deadline_ms = 0);
 
 class TopicTap;
 struct TopicInfo;

@@ -12,7 +12,7 @@
 
 namespace plugtherm::dash {
 
-Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o, int command_deadline_ms) {
+Result<std::unique_ptr<dds::Node>> OpenNode(const CommonOptions& o, int64_t command_deadline_ms) {
   return dds::Node::Create({o.domain_id, "plugtherm-dash", o.profile, o.security, dds::kDashIdentity, {}, {}, command_deadline_ms, o.link});
 }
 

@@ -23,7 +23,7 @@ nlohmann::json ToJson(const msg::ZoneState& m) {
           {"time_s", m.time_s()},         {"outdoor_c", Num(m.outdoor_c())},
           {"solar_w_m2", Num(m.solar_w_m2())}, {"indoor_rh_pct", Num(m.indoor_rh_pct())},
           {"indoor_c", Num(m.indoor_c())}, {"mean_radiant_c", Num(m.mean_radiant_c())},
-          {"energy_kwh", Num(m.energy_kwh())}};
+          {"energy_kwh", Num(m.energy_kwh())}, {"hvac_running", m.hvac_running()}};
 }
 
 nlohmann::json ToJson(const msg::Setpoint& m) {

@@ -2,7 +2,8 @@
 // row per zone; "gone" (and the row marked stale) once the zone's agent stops asserting its DDS
 // liveliness; with --deadline, "late" once its Setpoints stop coming that often though the agent
 // lives (stuck, not deciding). DDS pairs the dashboard only with agents promising at least
-// that (edge::SetpointDeadlineMs; lockstep agents promise nothing).
+// that (edge::SetpointDeadlineMs; lockstep agents promise nothing): an agent whose Setpoints
+// the dashboard does not hear says "unheard".
 // q quits; a resize redraws; without a terminal (piped) it prints plain lines every second.
 #include <chrono>
 #include <cmath>
@@ -34,7 +35,9 @@ struct Taps {
   std::unique_ptr<TopicTap> setpoints;  // null without --deadline
   const char* Agent(const std::string& zone) const {
     if (!status->ZoneWriterAlive(zone)) return "gone";
-    return setpoints && setpoints->ZoneLate(zone) ? "late" : "alive";
+    if (!setpoints) return "alive";
+    if (!setpoints->ZoneWriterAlive(zone)) return "unheard";
+    return setpoints->ZoneLate(zone) ? "late" : "alive";
   }
 };
 
@@ -100,7 +103,7 @@ void Draw(const std::map<std::string, Row>& rows, const Taps& taps, const WatchA
 }
 
 int RunWatch(const CommonOptions& common, const WatchArgs& a) {
-  auto node = OpenNode(common, static_cast<int>(a.deadline_s * 1000));
+  auto node = OpenNode(common, static_cast<int64_t>(std::ceil(a.deadline_s * 1000)));
   if (!node.ok()) return Fail(node.status());
   auto status = TopicTap::Open(**node, *FindTopic("agent_status"), "", true);
   if (!status.ok()) return Fail(status.status());
@@ -151,7 +154,7 @@ void RegisterWatch(CLI::App& app, const std::shared_ptr<CommonOptions>& common) 
   CLI::App* cmd = app.add_subcommand("watch", "live table of every zone (ncurses; plain lines when piped)");
   cmd->add_option("--stale", a->stale_s, "seconds without a status after which a row is marked stale")->check(cli::kFiniteNumber)->check(CLI::Range(0.0, 31536000.0));
   cmd->add_option("--deadline", a->deadline_s, "show an agent late once its Setpoints stop coming this often (seconds; 0: off)")
-      ->check(cli::kFiniteNumber)->check(CLI::Range(0.0, dds::kMaxCommandDeadlineMs / 1000.0));
+      ->check(cli::kFiniteNumber)->check(CLI::Range(0.0, static_cast<double>(dds::kMaxCommandDeadlineMs) / 1000.0));
   cmd->add_option("--timeout", a->timeout_s, "exit after S seconds")->check(cli::kFiniteNumber)->check(CLI::Range(0.0, 31536000.0));
   cmd->final_callback([common, a] { throw CLI::RuntimeError(RunWatch(*common, *a)); });
 }

@@ -1,6 +1,7 @@
 #include "edge_agent/agent_config.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <sys/stat.h>
 
@@ -40,13 +41,14 @@ Status LoadAgentConfig(const std::string& path, AgentConfig& c) {
   return Status::Ok();
 }
 
-int SetpointDeadlineMs(const AgentConfig& c) {
+int64_t SetpointDeadlineMs(const AgentConfig& c) {
   if (c.lockstep) return 0;
   bool timer = false;  // as ReadingSet::DrivesSteps
   for (const ReadingSourceConfig& r : c.home.readings) timer = timer || r.reading == control::Reading::kIndoorC;
   const double step_s = timer && c.home.step_every_s > 0 ? c.home.step_every_s : c.controller.period_s;
-  const double ms = (c.stale_periods + 1) * step_s * 1000.0;
-  return static_cast<int>(std::min(ms, static_cast<double>(dds::kMaxCommandDeadlineMs)));
+  const double retrain_s = (c.trainer == TrainerMode::kRemote ? c.remote_timeout_s : 0) + kRetrainAllowanceS;
+  // Within kMaxCommandDeadlineMs: stale_periods <= 1000, period_s <= 3600, remote_timeout_s <= 3600.
+  return static_cast<int64_t>(std::ceil(((c.stale_periods + 1) * step_s + retrain_s) * 1000.0));
 }
 
 Status ValidateAgentConfig(const AgentConfig& c) {

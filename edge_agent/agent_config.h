@@ -73,9 +73,14 @@ struct AgentConfig {
 // command_deadline_ms). The agent answers every step (each [readings] step_every_s when its own
 // indoor reading drives the steps, else each ZoneState, every period_s) and, hearing no reading,
 // holds after stale_periods steps and then every period: a Setpoint leaves at least every
-// stale_periods + 1 steps. 0 in lockstep, whose time is the simulator's (it waits for each
-// step's Setpoint itself). A device on DDS asks for no less (or it hears nothing).
-int SetpointDeadlineMs(const AgentConfig& config);
+// stale_periods + 1 steps, and a step that retrains first waits for the trainer
+// (remote_timeout_s) and then trains itself (kRetrainAllowanceS). 0 in lockstep, whose time is
+// the simulator's (it waits for each step's Setpoint itself). A device on DDS asks for no less
+// (or it hears nothing).
+int64_t SetpointDeadlineMs(const AgentConfig& config);
+// A local retrain's wall time allowed for in the deadline: 3.4 s on a Pi Zero by the README's
+// estimate, with room for a larger network.
+inline constexpr double kRetrainAllowanceS = 10;
 
 // Reads `path` into `config` (keys not in the file keep their values).
 Status LoadAgentConfig(const std::string& path, AgentConfig& config);

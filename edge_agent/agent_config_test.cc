@@ -245,20 +245,26 @@ TEST(AgentConfig, FlagValuesPassTheSameRule) {
 }
 
 // The deadline follows the step the agent keeps: its period, its own timer when its indoor
-// reading drives the steps, none in lockstep; one more step than the readings may go stale.
-TEST(AgentConfig, TheSetpointDeadlineIsOneStepPastTheStaleLimit) {
+// reading drives the steps, none in lockstep; one more step than the readings may go stale, and a
+// retrain's wait for the trainer and its own training.
+TEST(AgentConfig, TheSetpointDeadlineIsOneStepPastTheStaleLimitAndARetrain) {
   AgentConfig c;
-  EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1) * 600 * 1000);
+  c.trainer = TrainerMode::kEmbedded;
+  EXPECT_EQ(SetpointDeadlineMs(c), ((3 + 1) * 600 + 10) * 1000);
   c.home.step_every_s = 1;
-  EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1) * 600 * 1000);  // no indoor reading: the ZoneStates' pace
+  EXPECT_EQ(SetpointDeadlineMs(c), ((3 + 1) * 600 + 10) * 1000);  // no indoor reading: the ZoneStates' pace
   ReadingSourceConfig indoor;
   indoor.reading = control::Reading::kIndoorC;
   c.home.readings.push_back(indoor);
-  EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1) * 1000);
-  c.stale_periods = 1000;
+  EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1 + 10) * 1000);
+  c.trainer = TrainerMode::kRemote;
+  c.remote_timeout_s = 10;
+  EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1 + 10 + 10) * 1000);
+  c.stale_periods = 1000;  // the largest the keys take
   c.controller.period_s = 3600;
+  c.remote_timeout_s = 3600;
   c.home.readings.clear();
-  EXPECT_EQ(SetpointDeadlineMs(c), dds::kMaxCommandDeadlineMs);
+  EXPECT_LE(SetpointDeadlineMs(c), dds::kMaxCommandDeadlineMs);
   c.lockstep = true;
   EXPECT_EQ(SetpointDeadlineMs(c), 0);
 }

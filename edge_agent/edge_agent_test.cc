@@ -70,10 +70,9 @@ TEST(EdgeAgentClock, HoldsWhenTheSensorGoesQuietForStalePeriods) {
   s.indoor_rh_pct(45);
   s.indoor_c(21);
   s.mean_radiant_c(NAN);
-  ASSERT_TRUE(states.Write(s).ok());
-  // Waits, at most 20 s of real time (for DDS), for the first sample of `reader` that `want` accepts.
-  auto await = [](auto& reader, auto sample, auto want) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  // Waits, at most `seconds` of real time (for DDS), for the first sample of `reader` that `want` accepts.
+  auto await = [](auto& reader, auto sample, auto want, int seconds = 20) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
     while (std::chrono::steady_clock::now() < deadline) {
       reader.Wait(std::chrono::milliseconds(50));
       while (reader.Take(sample))
@@ -82,9 +81,18 @@ TEST(EdgeAgentClock, HoldsWhenTheSensorGoesQuietForStalePeriods) {
     return false;
   };
   // The step was handled (not a status the agent published on starting): then the clock moves.
-  ASSERT_TRUE(await(setpoints, msg::Setpoint{}, [](const msg::Setpoint& sp) {
-    return sp.step() == 1 && sp.source() != static_cast<uint8_t>(control::SetpointSource::kHold);
-  })) << "the reading was answered";
+  // The reading is said again every 2 s: each side of a DDS pairing matches on its own, and an
+  // answer sent before the agent's Setpoint writer has matched our reader reaches nobody (it is
+  // volatile): the likely way a single answer went missing for 20 s in one full run beside a
+  // rebuild (session 12).
+  bool answered = false;
+  for (int i = 0; i < 10 && !answered; ++i) {
+    ASSERT_TRUE(states.Write(s).ok());
+    answered = await(setpoints, msg::Setpoint{}, [](const msg::Setpoint& sp) {
+      return sp.step() == 1 && sp.source() != static_cast<uint8_t>(control::SetpointSource::kHold);
+    }, 2);
+  }
+  ASSERT_TRUE(answered) << "the reading was answered";
   wall.Advance(2 * config.controller.period_s - 1);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // several turns of the agent's loop
   msg::Setpoint sp;

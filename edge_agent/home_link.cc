@@ -47,6 +47,8 @@ Status HomeLink::FillReadings(control::Observation& obs, int64_t wall_s, int64_t
   const double running_s = device_.TakeRunningSeconds(device_now_s_);
   if (!metered_ && device_.known() && config_.home.device.rated_power_w > 0)
     obs.energy_kwh = config_.home.device.rated_power_w / 1000.0 * running_s / 3600.0;
+  // The device's own word on which way it ran wins over the state's (a house over MQTT).
+  if (const std::optional<bool> cooling = device_.TakeDirection()) obs.cooling = cooling;
   return s;
 }
 

@@ -55,7 +55,8 @@ add_executable(plugtherm-sim-tests
 target_link_libraries(plugtherm-sim-tests PRIVATE plugtherm_sim GTest::gtest_main)
 target_compile_definitions(plugtherm-sim-tests PRIVATE PLUGTHERM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/zone_sim/data")
 gtest_discover_tests(plugtherm-sim-tests DISCOVERY_TIMEOUT 60)
-add_executable(plugtherm-sim-distributed-tests ../zone_sim/distributed/child_process_test.cc)
+add_executable(plugtherm-sim-distributed-tests ../zone_sim/distributed/child_process_test.cc
+  ../zone_sim/distributed/agent_controller_keys_test.cc)
 target_link_libraries(plugtherm-sim-distributed-tests PRIVATE plugtherm_sim_distributed GTest::gtest_main)
 gtest_discover_tests(plugtherm-sim-distributed-tests DISCOVERY_TIMEOUT 60)
 
@@ -109,6 +110,12 @@ add_test(NAME integration.lockstep_network COMMAND ${CMAKE_COMMAND}
 add_test(NAME integration.lockstep_paper COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=178 -DDAYS=2 -DCONTROLLER=nfq-paper
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_paper -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
+# A heat pump that heats and cools (BESTEST 900's ideal system) cools on sunny Athens winter
+# noons: the agents hear which way it ran (ZoneState.hvac_running) as the in-process controller
+# does, and their rule's cheap side follows it (without it: 51.2 kWh distributed, 28.8 in-process).
+add_test(NAME integration.lockstep_both_ways COMMAND ${CMAKE_COMMAND}
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=179 -DDAYS=3 -DBUILDING=bestest900 -DSEASON=winter -DTRADEOFF=1
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_both_ways -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 # With DDS-Security: encryption and access control change no result (DDS domain 206).
 add_test(NAME integration.lockstep_security COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=206 -DDAYS=2 -DMAKE_PKI=${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh
@@ -177,7 +184,7 @@ target_compile_definitions(plugtherm-home-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TA
   PLUGTHERM_DASH_BIN="$<TARGET_FILE:plugtherm-dash>")
 add_dependencies(plugtherm-home-tests plugtherm-edge plugtherm-sim plugtherm-trainer plugtherm-dash)
 gtest_discover_tests(plugtherm-home-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
-set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.lockstep_security integration.trainer_kill integration.agent_kill
+set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.lockstep_security integration.lockstep_both_ways integration.trainer_kill integration.agent_kill
   PROPERTIES RUN_SERIAL TRUE)
 # zone0's agent killed three times: each time the restarted agent answers before the simulator
 # gives the step up (its set-point timeout). Over shared memory only (shm_only.xml) it does not

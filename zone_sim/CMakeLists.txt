@@ -33,6 +33,7 @@ target_link_libraries(plugtherm_sim PUBLIC plugtherm_core plugtherm_season_loop 
 
 # The layer above: the same runs with an edge agent per zone over DDS (run --distributed).
 add_library(plugtherm_sim_distributed STATIC
+  distributed/agent_controller_keys.cc
   distributed/child_process.cc
   distributed/cosim_link.cc
   distributed/remote_zone_controller.cc

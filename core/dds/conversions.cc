@@ -152,6 +152,8 @@ control::Observation ToObservation(const msg::ZoneState& s) {
   o.indoor_c = s.indoor_c();
   o.mean_radiant_c = s.mean_radiant_c();
   o.energy_kwh = s.energy_kwh();
+  if (s.hvac_running() == kHvacHeating) o.cooling = false;
+  if (s.hvac_running() == kHvacCooling) o.cooling = true;
   return o;
 }
 
@@ -162,11 +164,14 @@ void SetReadings(const control::Observation& o, msg::ZoneState& s) {
   s.indoor_c(o.indoor_c);
   s.mean_radiant_c(o.mean_radiant_c);
   s.energy_kwh(o.energy_kwh);
+  s.hvac_running(!o.cooling ? kHvacIdle : *o.cooling ? kHvacCooling : kHvacHeating);
 }
 
 Status CheckReceived(const msg::ZoneState& m) {
   if (Status s = CheckZone("zone state", m.zone_id()); !s.ok()) return s;
-  return CheckRanges({{"step", D(m.step()), 0, kLargestSeq}, {"time_s", D(m.time_s()), 0, kLatestTime}},
+  return CheckRanges({{"step", D(m.step()), 0, kLargestSeq},
+                      {"time_s", D(m.time_s()), 0, kLatestTime},
+                      {"hvac_running", static_cast<double>(m.hvac_running()), kHvacIdle, kHvacCooling}},
                      "zone state " + m.zone_id());
 }
 

@@ -29,11 +29,16 @@ msg::TrainRequest ToMessage(const control::RetrainRequest& r, uint64_t config_di
 // learning::DecodeQModel gives it). The message has passed CheckReceived.
 Result<control::RetrainRequest> FromMessage(const msg::TrainRequest& m, const learning::MlpShape& network);
 
+// ZoneState.hvac_running: what the device did since the previous state (Observation::cooling).
+inline constexpr uint8_t kHvacIdle = 0;  // or not reported
+inline constexpr uint8_t kHvacHeating = 1;
+inline constexpr uint8_t kHvacCooling = 2;
+
 control::Observation ToObservation(const msg::ZoneState& s);
-// The readings of `o` on `s` (zone, step and time are left as they are).
+// The readings of `o` on `s`, with its device's direction (zone, step and time are left as they are).
 void SetReadings(const control::Observation& o, msg::ZoneState& s);
 
-// Zone id, step >= 0 and time in range. The readings themselves are judged by the decision
+// Zone id, step >= 0, time in range and hvac_running one of kHvac*. The readings themselves are judged by the decision
 // cycle (DecisionCycle::Validate), which holds a safe set-point and counts each bad one.
 Status CheckReceived(const msg::ZoneState& m);
 // Zone id, step >= 0, set-point finite within kSetpointLowestC..kSetpointHighestC, known source.

@@ -188,7 +188,7 @@ struct Node::Impl {
   std::vector<std::unique_ptr<detail::WriterEntity>> writers;
   std::vector<std::unique_ptr<detail::ReaderEntity>> readers;
   LinkTiming timing = kLoopbackTiming;
-  int command_deadline_ms = 0;
+  int64_t command_deadline_ms = 0;
   // Security on only: the participant's listener (~Impl deletes the participant first).
   std::unique_ptr<WriterScopes> scopes;
 
@@ -220,6 +220,11 @@ Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
     auto timing = LinkTimingNamed(options.link, "dds: link");
     if (!timing.ok()) return timing.status();
     impl->timing = *timing;
+  }
+  if (impl->timing.participant_lease_ms > 0) {
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.leaseDuration = eprosima::fastrtps::Duration_t(impl->timing.participant_lease_ms / 1000, 0);
+    discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(impl->timing.participant_lease_ms / 6000, 0);
   }
   impl->command_deadline_ms = options.command_deadline_ms;
   if (!options.security_dir.empty()) {

@@ -36,13 +36,14 @@ struct NodeOptions {
   // Setpoint writers promise a sample of each zone at least that often, and its Setpoint readers
   // ask for one. DDS matches a reader only with writers promising at least as often as it asks,
   // so a device asks for no less than its agent offers (edge::SetpointDeadlineMs).
-  int command_deadline_ms = 0;
+  int64_t command_deadline_ms = 0;
   // The link's timing preset by name (LinkTiming: loopback, lan, wifi); empty: loopback without
   // a profile, lan with one.
   std::string link;
 };
 
-inline constexpr int kMaxCommandDeadlineMs = 7 * 24 * 3600 * 1000;
+// 60 days: more than the longest an agent may promise (1001 hour-long steps and a retrain).
+inline constexpr int64_t kMaxCommandDeadlineMs = int64_t{60} * 24 * 3600 * 1000;
 
 namespace detail {
 struct WriterEntity;  // a Fast DDS DataWriter, owned by its Node

@@ -90,9 +90,9 @@ TEST(Node, AWatchReaderTellsAZoneWhoseSetpointsStopped) {
   for (int i = 0; i < 15; ++i) {
     ASSERT_TRUE(writer->Write(ASetpoint("zoneA", ++step)).ok());
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (heard) ever_late = ever_late || watch->Late("zoneA");  // before Take, which clears it
     while (watch->Take(sp)) heard = true;
     while (plain->Take(sp)) {}
-    if (heard) ever_late = ever_late || watch->Late("zoneA");
   }
   ASSERT_TRUE(heard);
   EXPECT_FALSE(ever_late);

@@ -37,7 +37,8 @@ std::string ZoneStateToJson(const msg::ZoneState& s) {
               {"indoor_rh_pct", Num(s.indoor_rh_pct())},
               {"indoor_c", Num(s.indoor_c())},
               {"mean_radiant_c", Num(s.mean_radiant_c())},
-              {"energy_kwh", Num(s.energy_kwh())}}
+              {"energy_kwh", Num(s.energy_kwh())},
+              {"hvac_running", s.hvac_running()}}
       .dump();
 }
 
@@ -58,6 +59,12 @@ Result<msg::ZoneState> ZoneStateFromJson(const std::string& payload, const std::
     auto v = NumberOrNan(j, key);
     if (!v.ok()) return Status::InvalidArgument("zone state: " + v.status().message());
     (s.*set)(*v);
+  }
+  // Optional (a house that does not report its device's direction); its range is CheckReceived's.
+  if (j.contains("hvac_running")) {
+    if (!j["hvac_running"].is_number_unsigned() || j["hvac_running"].get<uint64_t>() > 255)
+      return Status::InvalidArgument("zone state: hvac_running is not a small unsigned number");
+    s.hvac_running(static_cast<uint8_t>(j["hvac_running"].get<uint64_t>()));
   }
   return s;
 }

@@ -9,12 +9,12 @@ namespace {
 
 constexpr int32_t kTrainingSamplesPerZone = 20000;  // > 4 months of 10-minute steps unacknowledged
 
-eprosima::fastrtps::Duration_t Ms(int v) {
-  return eprosima::fastrtps::Duration_t(v / 1000, static_cast<uint32_t>(v % 1000) * 1000000u);
+eprosima::fastrtps::Duration_t Ms(int64_t v) {
+  return eprosima::fastrtps::Duration_t(static_cast<int32_t>(v / 1000), static_cast<uint32_t>(v % 1000) * 1000000u);
 }
 
 template <typename Qos>
-void ApplyDeadline(QosPreset p, int deadline_ms, Qos& q) {
+void ApplyDeadline(QosPreset p, int64_t deadline_ms, Qos& q) {
   if (p == QosPreset::kCommand && deadline_ms > 0) q.deadline().period = Ms(deadline_ms);
 }
 
@@ -56,7 +56,7 @@ const char* ToString(QosPreset p) {
   return "unknown";
 }
 
-fdds::DataWriterQos WriterQos(QosPreset p, const LinkTiming& timing, int deadline_ms) {
+fdds::DataWriterQos WriterQos(QosPreset p, const LinkTiming& timing, int64_t deadline_ms) {
   fdds::DataWriterQos q = fdds::DATAWRITER_QOS_DEFAULT;
   Apply(p, q);
   ApplyDeadline(p, deadline_ms, q);
@@ -71,7 +71,7 @@ fdds::DataWriterQos WriterQos(QosPreset p, const LinkTiming& timing, int deadlin
   return q;
 }
 
-fdds::DataReaderQos ReaderQos(QosPreset p, bool watch, int deadline_ms) {
+fdds::DataReaderQos ReaderQos(QosPreset p, bool watch, int64_t deadline_ms) {
   fdds::DataReaderQos q = fdds::DATAREADER_QOS_DEFAULT;
   Apply(p, q);
   ApplyDeadline(p, deadline_ms, q);

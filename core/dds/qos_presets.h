@@ -21,21 +21,23 @@ enum class QosPreset {
 const char* ToString(QosPreset p);
 
 // How soon a reliable writer repairs a lost sample (its heartbeat, sent while a sample is
-// unacknowledged) and the lease its automatic liveliness offers, per kind of link, by name
-// (NodeOptions::link). The LAN's heartbeat stays at 100 ms: 250 ms made
-// lan.lan.delay-partition-beyond-lease miss its resync once. A Pi on Wi-Fi repairs at 500 ms
-// (its radio wakes less; a step is 10 minutes) and offers a longer lease, so a power-saving
-// radio's pause is not a death. Measured with Fast DDS 2.9: a writer whose process is frozen or
-// killed is reported not alive when its participant's discovery lease ends (20 s on loopback,
-// the profile's leaseDuration on a LAN), not sooner at the writer's own lease.
+// unacknowledged), the lease its automatic liveliness offers and, where set, its participant's
+// discovery lease, per kind of link, by name (NodeOptions::link). The LAN's heartbeat stays at
+// 100 ms: 250 ms made lan.lan.delay-partition-beyond-lease miss its resync once. A Pi on Wi-Fi
+// repairs at 500 ms (a step is 10 minutes) and its participant holds a 30 s lease instead of the
+// profile's, so a power-saving radio's pause is not a death: measured with Fast DDS 2.9, a
+// writer whose process is frozen or killed is reported not alive when its participant's
+// discovery lease ends (20 s on loopback, the profile's leaseDuration on a LAN), not sooner at
+// the writer's own lease.
 struct LinkTiming {
   const char* name;
   int heartbeat_ms;
   int liveliness_lease_ms;
+  int participant_lease_ms;  // 0: the profile's (Fast DDS's 20 s without one)
 };
-inline constexpr LinkTiming kLoopbackTiming{"loopback", 100, 3000};  // the built-in loopback participant
-inline constexpr LinkTiming kLanTiming{"lan", 100, 10000};           // the default with an XML profile (deploy/dds)
-inline constexpr LinkTiming kWifiTiming{"wifi", 500, 20000};
+inline constexpr LinkTiming kLoopbackTiming{"loopback", 100, 3000, 0};  // the built-in loopback participant
+inline constexpr LinkTiming kLanTiming{"lan", 100, 10000, 0};           // the default with an XML profile (deploy/dds)
+inline constexpr LinkTiming kWifiTiming{"wifi", 500, 20000, 30000};
 inline constexpr LinkTiming kLinkTimings[] = {kLoopbackTiming, kLanTiming, kWifiTiming};
 
 // The preset named `name`; else an error naming `what` and the names.

@@ -18,6 +18,7 @@ TEST(QosPresets, EachLinkGivesItsHeartbeatAndLease) {
     EXPECT_GE(Ms(ReaderQos(QosPreset::kLatched, true).liveliness().lease_duration), t.liveliness_lease_ms) << t.name;
   }
   EXPECT_EQ(kWifiTiming.heartbeat_ms, 500);
+  EXPECT_EQ(kWifiTiming.participant_lease_ms, 30000);
   EXPECT_EQ(LinkTimingNamed("wifi", "link")->heartbeat_ms, 500);
   EXPECT_EQ(LinkTimingNamed("wlan", "--link").status().message(), "--link 'wlan' is not a link (one of: loopback, lan, wifi)");
 }

@@ -24,9 +24,14 @@ struct DeviceConfig {
   double rated_power_w = 0;   // [device] rated_power_w; 0: unknown, no energy estimate
 };
 
+// One report: running or idle, and which way when the device says (Observation::cooling).
+struct RunningReport {
+  bool running = false;
+  std::optional<bool> cooling;  // "cool", "cooling": true; "heat", "heating": false; else empty
+};
 // Running: "heat", "heating", "cool", "cooling", "on", "true", true or a number above 0.
 // Idle: "idle", "off", "false", false or 0. Anything else is refused, naming the value.
-Result<bool> ParseRunning(const std::string& payload, const std::string& field);
+Result<RunningReport> ParseRunning(const std::string& payload, const std::string& field);
 // The report's time in seconds from its epoch-milliseconds `time_field`; refused unless a finite
 // number >= 0.
 Result<double> ReportTimeSeconds(const std::string& payload, const std::string& time_field);
@@ -40,11 +45,16 @@ class RunningState {
   bool running() const { return running_.value_or(false); }
   // Seconds it ran since the last call (time-weighted between reports), then starts again.
   double TakeRunningSeconds(double now_s);
+  // Which way it last ran since the last call (true cooling, false heating; empty: it did not
+  // run, or never said which way), then starts again from the way it runs now.
+  std::optional<bool> TakeDirection();
 
  private:
   void RunUntil(double t_s);
 
   std::optional<bool> running_;
+  std::optional<bool> direction_;      // of the current run
+  std::optional<bool> ran_direction_;  // the last way it ran since TakeDirection
   double since_s_ = 0;     // of the current state, or of the last Take
   double accumulated_s_ = 0;
 };

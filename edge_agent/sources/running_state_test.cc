@@ -6,12 +6,16 @@ namespace plugtherm::edge {
 namespace {
 
 TEST(RunningState, ReadsWhatDevicesReport) {
-  EXPECT_TRUE(*ParseRunning(R"({"running_state": "heat", "local_temperature": 19})", "running_state"));
-  EXPECT_FALSE(*ParseRunning(R"({"running_state": "idle"})", "running_state"));
-  EXPECT_TRUE(*ParseRunning("ON", ""));
-  EXPECT_FALSE(*ParseRunning(R"({"state": {"on": false}})", "state.on"));
-  EXPECT_TRUE(*ParseRunning(R"({"power": 812.5})", "power"));
-  EXPECT_FALSE(*ParseRunning(R"({"power": 0})", "power"));
+  EXPECT_TRUE(ParseRunning(R"({"running_state": "heat", "local_temperature": 19})", "running_state")->running);
+  EXPECT_FALSE(ParseRunning(R"({"running_state": "idle"})", "running_state")->running);
+  EXPECT_TRUE(ParseRunning("ON", "")->running);
+  EXPECT_FALSE(ParseRunning(R"({"state": {"on": false}})", "state.on")->running);
+  EXPECT_TRUE(ParseRunning(R"({"power": 812.5})", "power")->running);
+  EXPECT_FALSE(ParseRunning(R"({"power": 0})", "power")->running);
+  // Which way, when it says.
+  EXPECT_EQ(ParseRunning(R"({"hvac_action": "cooling"})", "hvac_action")->cooling, std::optional<bool>(true));
+  EXPECT_EQ(ParseRunning("Heat", "")->cooling, std::optional<bool>(false));
+  EXPECT_EQ(ParseRunning("on", "")->cooling, std::nullopt);
   Status s = ParseRunning(R"({"running_state": "defrosting?"})", "running_state").status();
   EXPECT_NE(s.message().find("'defrosting?' is not one of"), std::string::npos) << s.message();
   EXPECT_FALSE(ParseRunning(R"({"x": 1})", "running_state").ok());
@@ -31,6 +35,22 @@ TEST(RunningState, CountsTheTimeItRan) {
   EXPECT_DOUBLE_EQ(r.TakeRunningSeconds(1800), 300);
   EXPECT_TRUE(r.known());
   EXPECT_FALSE(r.running());
+}
+
+// Which way the device ran in each step: a heat pump that heats, then cools on a sunny noon,
+// then idles; a plain "on" says running but not which way.
+TEST(RunningState, TellsWhichWayItRanInEachStep) {
+  RunningState r;
+  EXPECT_EQ(r.TakeDirection(), std::nullopt);
+  ASSERT_TRUE(r.Offer("heat", "", 100).ok());
+  EXPECT_EQ(r.TakeDirection(), std::optional<bool>(false));
+  EXPECT_EQ(r.TakeDirection(), std::optional<bool>(false));  // still heating, no new report
+  ASSERT_TRUE(r.Offer("cool", "", 700).ok());
+  ASSERT_TRUE(r.Offer("idle", "", 800).ok());
+  EXPECT_EQ(r.TakeDirection(), std::optional<bool>(true));  // it cooled in this step
+  EXPECT_EQ(r.TakeDirection(), std::nullopt);               // idle since
+  ASSERT_TRUE(r.Offer("on", "", 1500).ok());
+  EXPECT_EQ(r.TakeDirection(), std::nullopt);
 }
 
 // A report older than what was already counted (late through the broker) counts from then, so

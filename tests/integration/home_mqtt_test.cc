@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -336,25 +339,30 @@ TEST_F(HomeMqtt, HoldsThroughAVanishedSensorAndABrokerRestart) {
   EXPECT_TRUE(ha_->WaitFor(Topic("/availability"), [](const std::string& p) { return p == "offline"; }, 90));
 }
 
-// A device on DDS that asks for the agent's Setpoint deadline (steps every 1 s and readings stale
-// after 3: a Setpoint at least every 4 s, edge::SetpointDeadlineMs) is told when the agent stops
-// deciding (frozen by SIGSTOP; its discovery lease on loopback is 20 s), and on time again once
-// the agent runs; `plugtherm-dash watch --deadline 4` shows the agent late, then alive.
-TEST_F(HomeMqtt, ADeviceOnDdsSeesItsAgentStopDeciding) {
+// A device on DDS that asks for the agent's Setpoint deadline (steps every 1 s, readings stale
+// after 3, a retrain allowed 10 s: a Setpoint at least every 14 s, edge::SetpointDeadlineMs) is
+// told when the agent stops deciding though its process lives: its indoor sensor's file becomes
+// a FIFO nobody writes, so the agent's read hangs (as a wedged sysfs or network file would) while
+// Fast DDS's threads keep its liveliness. `plugtherm-dash watch --deadline 14` shows it late;
+// once the read returns, on time and alive again.
+TEST_F(HomeMqtt, ADeviceOnDdsSeesItsAgentStuck) {
   dds::NodeOptions o;
   o.domain_id = kDomain;
   o.name = "test-device";
-  o.command_deadline_ms = 4000;
+  o.command_deadline_ms = 14000;
   auto device = dds::Node::Create(o);
   ASSERT_TRUE(device.ok()) << device.status().ToString();
   auto setpoints = (*device)->MakeWatchReader<msg::Setpoint>();
   ASSERT_TRUE(setpoints.ok());
   bool heard = false;
+  std::string writer;
   auto until = [&](const std::function<bool()>& done, int seconds) {
     const auto end = Clock::now() + std::chrono::seconds(seconds);
     msg::Setpoint sp;
+    std::string w;
     while (Clock::now() < end) {
-      while (setpoints->Take(sp)) heard = heard || sp.zone_id() == kZone;
+      while (setpoints->Take(sp, w))
+        if (sp.zone_id() == kZone) heard = true, writer = w;
       if (done()) return true;
       setpoints->Wait(std::chrono::milliseconds(50));
     }
@@ -371,16 +379,27 @@ TEST_F(HomeMqtt, ADeviceOnDdsSeesItsAgentStopDeciding) {
   };
   StartAgent(4);
   sim::distributed::ChildProcess dash("plugtherm-dash", {PLUGTHERM_DASH_BIN, "--domain", std::to_string(kDomain), "watch",
-                                                         "--deadline", "4", "--timeout", "60"}, watch_out.string());
+                                                         "--deadline", "14"}, watch_out.string());
   ASSERT_TRUE(dash.Start().ok());
   ASSERT_TRUE(until([&] { return heard && dash_says(" alive"); }, 30)) << Log();
   EXPECT_FALSE(setpoints->Late(kZone));
-  ASSERT_EQ(kill(agent_->pid(), SIGSTOP), 0);
-  const auto frozen = Clock::now();
-  EXPECT_TRUE(until([&] { return setpoints->Late(kZone); }, 15));
-  RecordProperty("late_after_ms", static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - frozen).count()));
+
+  const std::filesystem::path sensor = iio_ / "in_temp_input";
+  std::filesystem::remove(sensor);
+  ASSERT_EQ(mkfifo(sensor.c_str(), 0600), 0);
+  const auto stuck = Clock::now();
+  EXPECT_TRUE(until([&] { return setpoints->Late(kZone); }, 40));
+  RecordProperty("late_after_ms", static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - stuck).count()));
+  EXPECT_TRUE(setpoints->WriterAlive(writer));  // alive, only not deciding
   EXPECT_TRUE(until([&] { return dash_says(" late"); }, 10));
-  ASSERT_EQ(kill(agent_->pid(), SIGCONT), 0);
+
+  // Free the read: a plain file in the FIFO's place for the reads after, then the value.
+  const int fifo = open(sensor.c_str(), O_WRONLY);  // the agent waits on the read end
+  ASSERT_GE(fifo, 0);
+  WriteSensor("in_temp_input.new", "21500\n");
+  std::filesystem::rename(iio_ / "in_temp_input.new", sensor);
+  ASSERT_EQ(write(fifo, "21500\n", 6), 6);
+  close(fifo);
   EXPECT_TRUE(until([&] { return !setpoints->Late(kZone); }, 15)) << Log();
   EXPECT_TRUE(until([&] { return dash_says(" alive"); }, 10));
 }

@@ -3,8 +3,19 @@
 # every retrain (the agents' local fallback gives the same bits, so equal KPIs alone prove
 # nothing about the trainer). -DCONTROLLER_TOML="..." runs both with those controller keys
 # ("|" separates lines), -DCONTROLLER=nfq-paper the paper's controller, -DMAKE_PKI=make-pki.sh the
-# distributed run with DDS-Security (--security, every process with its own identity).
-set(B ${DATA}/buildings/athens_office.toml)
+# distributed run with DDS-Security (--security, every process with its own identity),
+# -DBUILDING=bestest900 -DSEASON=winter -DTRADEOFF=1 another house, season and trade-off (the
+# Athens office in summer at 0.5 by default).
+if(NOT DEFINED BUILDING)
+  set(BUILDING athens_office)
+endif()
+if(NOT DEFINED SEASON)
+  set(SEASON summer)
+endif()
+if(NOT DEFINED TRADEOFF)
+  set(TRADEOFF 0.5)
+endif()
+set(B ${DATA}/buildings/${BUILDING}.toml)
 set(W ${DATA}/weather/GRC_Athens.167160_IWEC.epw)
 if(NOT DEFINED DAYS)
   set(DAYS 3)
@@ -14,7 +25,7 @@ if(NOT DEFINED CONTROLLER)
 endif()
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
-set(ARGS run --building ${B} --weather ${W} --season summer --controller ${CONTROLLER} --tradeoff 0.5 --seed 3 --zones 2 --days ${DAYS})
+set(ARGS run --building ${B} --weather ${W} --season ${SEASON} --controller ${CONTROLLER} --tradeoff ${TRADEOFF} --seed 3 --zones 2 --days ${DAYS})
 if(DEFINED CONTROLLER_TOML)
   string(REPLACE "|" "\n" toml "${CONTROLLER_TOML}")
   file(WRITE ${OUT}/controller.toml "${toml}\n")

@@ -17,6 +17,7 @@
 
 #include "core/dds/mqtt_house_json.h"
 #include "core/dds/conversions.h"
+#include "zone_sim/distributed/agent_controller_keys.h"
 
 namespace plugtherm::sim::distributed {
 namespace {
@@ -105,9 +106,9 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
                                         a.config.occupancy.ToString(), "--precondition-hours",
                                         std::to_string(a.config.precondition_hours), "--lockstep", "--exit-with-parent",
                                         "--controller", control::ToString(a.config.variant)};
-    auto config_file = link->AgentConfigFile(a.zone_id);
+    auto config_file = link->AgentConfigFile(a.zone_id, a.config.comfort);
     if (!config_file.ok()) return config_file.status();
-    if (!config_file->empty()) agent_args.insert(agent_args.end(), {"--config", *config_file});
+    agent_args.insert(agent_args.end(), {"--config", *config_file});
     if (!o.security_dir.empty()) agent_args.insert(agent_args.end(), {"--security", o.security_dir});
     auto child = link->MakeChild(a.zone_id, "plugtherm-edge " + a.zone_id, agent_args);
     if (Status s = child->Start(); !s.ok()) return s;
@@ -190,14 +191,17 @@ Status CosimLink::Supervise() {
   return failure_;
 }
 
-Result<std::string> CosimLink::AgentConfigFile(const std::string& zone_id) const {
-  if (options_.mqtt_url.empty()) return options_.controller_config_file;
-  std::string text;
+Result<std::string> CosimLink::AgentConfigFile(const std::string& zone_id, const control::ComfortAssumptions& comfort) const {
+  std::string user;
   if (!options_.controller_config_file.empty()) {
     std::ifstream in(options_.controller_config_file);
     if (!in) return Status::IoError(fmt::format("co-simulation: cannot read {}", options_.controller_config_file));
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    user.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  auto keys = AgentControllerKeys(user, options_.controller_config_file, comfort);
+  if (!keys.ok()) return keys.status();
+  std::string text = std::move(keys).value();
+  if (options_.mqtt_url.empty()) return WriteAgentConfig(zone_id, text);
   if (options_.no_energy_meter)
     text += fmt::format("\n[device]\nrunning_topic = \"{}\"\nrunning_field = \"{}\"\ntime_field = \"{}\"\nrated_power_w = {}\n",
                         dds::MqttDeviceTopic(zone_id), dds::kMqttDeviceRunningField, dds::kMqttDeviceTimeField,
@@ -206,6 +210,10 @@ Result<std::string> CosimLink::AgentConfigFile(const std::string& zone_id) const
                       "[setpoint.mqtt]\ntopic = \"{}\"\npayload = '{}'\n",
                       options_.mqtt_url, zone_id, getpid(), dds::MqttStateTopic(zone_id), dds::MqttSetpointTopic(zone_id),
                       dds::kMqttSetpointTemplate);
+  return WriteAgentConfig(zone_id, text);
+}
+
+Result<std::string> CosimLink::WriteAgentConfig(const std::string& zone_id, const std::string& text) const {
   const std::string path = options_.state_dir + "/" + zone_id + ".toml";
   std::ofstream out(path);
   out << text;

@@ -92,8 +92,10 @@ class CosimLink {
   void SendState(const msg::ZoneState& state);
   void SendDeviceRun(const std::string& zone_id, double from_s, double running_s, bool cooling);
   void WaitForSetpoints();
-  // The agent's --config: the controller keys, and the MQTT house's tables when there is one.
-  Result<std::string> AgentConfigFile(const std::string& zone_id) const;
+  // The agent's --config, written in the state dir: the controller keys with the run's comfort
+  // months (AgentControllerKeys), and the MQTT house's tables when there is one.
+  Result<std::string> AgentConfigFile(const std::string& zone_id, const control::ComfortAssumptions& comfort) const;
+  Result<std::string> WriteAgentConfig(const std::string& zone_id, const std::string& text) const;
   bool Refused(const Status& s);
 
   CosimOptions options_;

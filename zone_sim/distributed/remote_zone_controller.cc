@@ -18,8 +18,9 @@ void RemoteZoneController::Submit(const controllers::StepContext& ctx) {
   s.time_s(ctx.now);
   dds::SetReadings(ctx.observation, s);
   step_ = ctx.step;
-  // A state that does not go out gets no answer: Collect counts it as a miss.
-  const bool cooling = ctx.zone != nullptr && ctx.zone->mode() == zone::HvacMode::kCoolingOnly;
+  // A state that does not go out gets no answer: Collect counts it as a miss. The device says
+  // which way it ran, as in-process (a unit that heats and cools may cool on a winter noon).
+  const bool cooling = ctx.observation.cooling.value_or(ctx.zone != nullptr && ctx.zone->mode() == zone::HvacMode::kCoolingOnly);
   (void)link_.PublishState(s, ctx.device_running_s, cooling);
 }
 
