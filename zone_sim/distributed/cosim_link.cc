@@ -56,7 +56,13 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
   CosimOptions o = options;
   // 1..99: never a test's domain (tests/meta/test_domains.sh), so a run beside ctest meets none.
   if (o.domain_id < 0) o.domain_id = 1 + static_cast<int>(getpid() % 99);
-  if (o.state_dir.empty()) o.state_dir = fmt::format("/tmp/plugtherm-cosim-{}", getpid());
+  if (o.state_dir.empty()) {
+    // A folder of its own: a pid is reused, and an earlier run's folder (kept, with its books)
+    // would be refused as holding a run.
+    std::string dir = fmt::format("/tmp/plugtherm-cosim-{}-XXXXXX", getpid());
+    if (mkdtemp(dir.data()) == nullptr) return Status::IoError(fmt::format("co-simulation: cannot make {}: {}", dir, std::strerror(errno)));
+    o.state_dir = dir;
+  }
   if (Status s = ClaimStateDir(o); !s.ok()) return s;
   std::unique_ptr<CosimLink> link(new CosimLink(o));
 
