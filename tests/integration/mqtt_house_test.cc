@@ -20,14 +20,15 @@ nlohmann::json ReadJson(const std::filesystem::path& p) {
   return nlohmann::json::parse(in, nullptr, false);
 }
 
-TEST(MqttHouse, KpisEqualTheInProcessRun) {
+// The same run in-process and with the simulator as the house over MQTT: equal KPIs.
+void ExpectMqttHouseEqualsInProcess(const std::string& building, const std::string& season, const std::string& tradeoff) {
   const auto dir = std::filesystem::temp_directory_path() / ("plugtherm_mqtt_house_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   testing::MosquittoBroker broker(dir / "broker");
   ASSERT_TRUE(broker.Start());
   const std::string data = PLUGTHERM_SIM_DATA;
-  const std::string args = std::string(PLUGTHERM_SIM_BIN) + " run --building " + data + "/buildings/athens_office.toml --weather " +
-                           data + "/weather/GRC_Athens.167160_IWEC.epw --season summer --controller nfq --tradeoff 0.5" +
+  const std::string args = std::string(PLUGTHERM_SIM_BIN) + " run --building " + data + "/buildings/" + building + ".toml --weather " +
+                           data + "/weather/GRC_Athens.167160_IWEC.epw --season " + season + " --controller nfq --tradeoff " + tradeoff +
                            " --seed 3 --zones 2 --days 3";
   ASSERT_EQ(std::system((args + " --json " + (dir / "inproc.json").string()).c_str()), 0);
   ASSERT_EQ(std::system((args + " --json " + (dir / "mqtt.json").string() + " --mqtt " + broker.url() +
@@ -51,6 +52,12 @@ TEST(MqttHouse, KpisEqualTheInProcessRun) {
   broker.Stop();
   std::filesystem::remove_all(dir);
 }
+
+TEST(MqttHouse, KpisEqualTheInProcessRun) { ExpectMqttHouseEqualsInProcess("athens_office", "summer", "0.5"); }
+
+// BESTEST 900's ideal system heats and cools: on sunny winter noons it cools, the house's JSON
+// says so (hvac_running), and the agents' rule follows it as the in-process controller's does.
+TEST(MqttHouse, AHeatPumpThatAlsoCoolsIsHeardBothWays) { ExpectMqttHouseEqualsInProcess("bestest900", "winter", "1"); }
 
 // --no-energy-meter: the house sends its heat pump's running state (stamped, as zigbee2mqtt's
 // radiator valves do) and no energy. The agent's energy, time running x the plate's rated power,
