@@ -153,6 +153,15 @@ class HomeMqtt : public ::testing::Test {
     return ts.ok() ? std::move(ts).value() : std::vector<control::Transition>{};
   }
 
+  // Whether the last line a dashboard printed for the zone ends in `state`.
+  static bool LastLineEndsWith(const std::filesystem::path& out, const std::string& state) {
+    std::ifstream in(out);
+    std::string line, last;
+    while (std::getline(in, line))
+      if (line.rfind(std::string(kZone) + " ", 0) == 0) last = line;
+    return last.size() >= state.size() && last.compare(last.size() - state.size(), state.size(), state) == 0;
+  }
+
   static constexpr int kDomain = 184;
   std::filesystem::path dir_, iio_;
   std::unique_ptr<testing::MosquittoBroker> broker_;
@@ -344,7 +353,8 @@ TEST_F(HomeMqtt, HoldsThroughAVanishedSensorAndABrokerRestart) {
 // told when the agent stops deciding though its process lives: its indoor sensor's file becomes
 // a FIFO nobody writes, so the agent's read hangs (as a wedged sysfs or network file would) while
 // Fast DDS's threads keep its liveliness. `plugtherm-dash watch --deadline 14` shows it late;
-// once the read returns, on time and alive again.
+// once the read returns, on time and alive again. A dashboard asking more often than the agent
+// promises is not paired with it and says so (unheard).
 TEST_F(HomeMqtt, ADeviceOnDdsSeesItsAgentStuck) {
   dds::NodeOptions o;
   o.domain_id = kDomain;
@@ -368,21 +378,21 @@ TEST_F(HomeMqtt, ADeviceOnDdsSeesItsAgentStuck) {
     }
     return false;
   };
-  // The dashboard's last line for the zone ends in `state`.
   const std::filesystem::path watch_out = dir_ / "watch.txt";
-  auto dash_says = [&](const std::string& state) {
-    std::ifstream in(watch_out);
-    std::string line, last;
-    while (std::getline(in, line))
-      if (line.rfind(std::string(kZone) + " ", 0) == 0) last = line;
-    return last.size() >= state.size() && last.compare(last.size() - state.size(), state.size(), state) == 0;
-  };
+  auto dash_says = [&](const std::string& state) { return LastLineEndsWith(watch_out, state); };
   StartAgent(4);
   sim::distributed::ChildProcess dash("plugtherm-dash", {PLUGTHERM_DASH_BIN, "--domain", std::to_string(kDomain), "watch",
                                                          "--deadline", "14"}, watch_out.string());
   ASSERT_TRUE(dash.Start().ok());
+  // One that asks for a Setpoint every 5 s, more often than the agent promises: DDS pairs them not.
+  const std::filesystem::path eager_out = dir_ / "watch_eager.txt";
+  sim::distributed::ChildProcess eager("plugtherm-dash", {PLUGTHERM_DASH_BIN, "--domain", std::to_string(kDomain), "watch",
+                                                          "--deadline", "5"}, eager_out.string());
+  ASSERT_TRUE(eager.Start().ok());
   ASSERT_TRUE(until([&] { return heard && dash_says(" alive"); }, 30)) << Log();
   EXPECT_FALSE(setpoints->Late(kZone));
+  EXPECT_TRUE(until([&] { return LastLineEndsWith(eager_out, " unheard"); }, 10));
+  eager.Stop();
 
   const std::filesystem::path sensor = iio_ / "in_temp_input";
   std::filesystem::remove(sensor);
