@@ -47,8 +47,10 @@ int64_t SetpointDeadlineMs(const AgentConfig& c) {
   for (const ReadingSourceConfig& r : c.home.readings) timer = timer || r.reading == control::Reading::kIndoorC;
   const double step_s = timer && c.home.step_every_s > 0 ? c.home.step_every_s : c.controller.period_s;
   const double retrain_s = (c.trainer == TrainerMode::kRemote ? c.remote_timeout_s : 0) + kRetrainAllowanceS;
-  // Within kMaxCommandDeadlineMs: stale_periods <= 1000, period_s <= 3600, remote_timeout_s <= 3600.
-  return static_cast<int64_t>(std::ceil(((c.stale_periods + 1) * step_s + retrain_s) * 1000.0));
+  const double ms = std::ceil(((c.stale_periods + 1) * step_s + retrain_s) * 1000.0);
+  // Only a day-long step timer with hundreds of stale steps goes past the cap: a promise that
+  // long tells a device nothing.
+  return static_cast<int64_t>(std::min(ms, static_cast<double>(dds::kMaxCommandDeadlineMs)));
 }
 
 Status ValidateAgentConfig(const AgentConfig& c) {

@@ -261,10 +261,10 @@ TEST(AgentConfig, TheSetpointDeadlineIsOneStepPastTheStaleLimitAndARetrain) {
   c.remote_timeout_s = 10;
   EXPECT_EQ(SetpointDeadlineMs(c), (3 + 1 + 10 + 10) * 1000);
   c.stale_periods = 1000;  // the largest the keys take
-  c.controller.period_s = 3600;
+  c.home.step_every_s = 86400;
   c.remote_timeout_s = 3600;
+  EXPECT_EQ(SetpointDeadlineMs(c), dds::kMaxCommandDeadlineMs);  // a node takes it
   c.home.readings.clear();
-  EXPECT_LE(SetpointDeadlineMs(c), dds::kMaxCommandDeadlineMs);
   c.lockstep = true;
   EXPECT_EQ(SetpointDeadlineMs(c), 0);
 }
