@@ -41,11 +41,13 @@ Status LoadAgentConfig(const std::string& path, AgentConfig& c) {
   return Status::Ok();
 }
 
+double TimerStepSeconds(const AgentConfig& c) { return c.home.step_every_s > 0 ? c.home.step_every_s : c.controller.period_s; }
+
 int64_t SetpointDeadlineMs(const AgentConfig& c) {
   if (c.lockstep) return 0;
   bool timer = false;  // as ReadingSet::DrivesSteps
   for (const ReadingSourceConfig& r : c.home.readings) timer = timer || r.reading == control::Reading::kIndoorC;
-  const double step_s = timer && c.home.step_every_s > 0 ? c.home.step_every_s : c.controller.period_s;
+  const double step_s = timer ? TimerStepSeconds(c) : c.controller.period_s;
   const double retrain_s = (c.trainer == TrainerMode::kRemote ? c.remote_timeout_s : 0) + kRetrainAllowanceS;
   const double ms = std::ceil(((c.stale_periods + 1) * step_s + retrain_s) * 1000.0);
   // Only a day-long step timer with hundreds of stale steps goes past the cap: a promise that

@@ -78,6 +78,9 @@ struct AgentConfig {
 // the simulator's (it waits for each step's Setpoint itself). A device on DDS asks for no less
 // (or it hears nothing).
 int64_t SetpointDeadlineMs(const AgentConfig& config);
+// The step timer's length when the agent's own indoor reading drives the steps: [readings]
+// step_every_s, else period_s.
+double TimerStepSeconds(const AgentConfig& config);
 // A local retrain's wall time allowed for in the deadline: 3.4 s on a Pi Zero by the README's
 // estimate, with room for a larger network.
 inline constexpr double kRetrainAllowanceS = 10;

@@ -257,8 +257,7 @@ bool HomeLink::TakeZoneState(msg::ZoneState& state) {
 
 bool HomeLink::StepDue(int64_t wall_s) {
   if (wall_s < next_step_wall_s_) return false;
-  const double every = config_.home.step_every_s > 0 ? config_.home.step_every_s : config_.controller.period_s;
-  next_step_wall_s_ = wall_s + static_cast<int64_t>(every);
+  next_step_wall_s_ = wall_s + static_cast<int64_t>(TimerStepSeconds(config_));
   return true;
 }
 
