@@ -22,6 +22,7 @@ add_library(plugtherm_core STATIC
   control/response_model.cc
   control/manual_hold.cc
   control/warm_up.cc
+  control/changeover.cc
   control/week_schedule.cc
   control/occupant_preference.cc
   control/setpoint_source.cc

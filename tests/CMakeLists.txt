@@ -18,6 +18,7 @@ add_executable(plugtherm-unit-tests
   ../core/control/occupant_preference_test.cc
   ../core/control/week_schedule_test.cc
   ../core/control/warm_up_test.cc
+  ../core/control/changeover_test.cc
   ../core/control/action_selector_test.cc
   ../core/control/response_model_test.cc
   ../core/control/nfq_rules_test.cc
@@ -46,6 +47,7 @@ add_executable(plugtherm-sim-tests
   ../zone_sim/zone/zone_test.cc
   ../zone_sim/experiment/bestest_test.cc
   ../zone_sim/experiment/season_run_test.cc
+  ../zone_sim/experiment/mode_check_test.cc
   ../zone_sim/experiment/report_test.cc
   ../zone_sim/experiment/compare_report_test.cc
   ../zone_sim/experiment/compare_test.cc

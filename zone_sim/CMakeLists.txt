@@ -16,6 +16,7 @@ add_library(plugtherm_sim STATIC
   zone/zone.cc
   experiment/bestest.cc
   experiment/season_run.cc
+  experiment/mode_check.cc
   experiment/report.cc
   experiment/table1.cc
   experiment/table1_report.cc

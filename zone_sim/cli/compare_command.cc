@@ -96,12 +96,13 @@ void RegisterCompareCommand(CLI::App& app) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* cmd = app.add_subcommand("compare", "every controller side by side on one house, over seeds and seasons");
   AddScenarioOptions(*cmd, args->scenario);
-  cmd->add_option("--season", args->season, "winter, summer or both")->check(CLI::IsMember({"winter", "summer", "both"}));
+  cmd->add_option("--season", args->season, "winter, summer, both or year")
+      ->check(CLI::IsMember({"winter", "summer", "both", "year"}));
   cmd->add_option("--seeds", args->seeds, "seeds: a range 1-5 or a list 1,2,7");
   cmd->add_option("--json", args->json, "every figure, per seed, as JSON");
   cmd->add_option("--learning", args->learning, "the learning controllers to run (default: nfq-paper pmv-rule nfq)")
       ->check(plugtherm::cli::kControllerName);
-  cmd->add_option("--days", args->days, "only the first N days of each season")->check(CLI::Range(1, 92));
+  cmd->add_option("--days", args->days, "only the first N days of each season")->check(CLI::Range(1, 365));
   cmd->add_option("--precondition-hours", args->precondition_hours,
                   "every controller may run the heat pump this many hours before occupancy (key precondition_hours)");
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));

@@ -139,8 +139,10 @@ void RegisterRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "simulate one season under one controller and write its KPIs");
   AddScenarioOptions(*cmd, args->scenario);
-  cmd->add_option("--season", args->season, "winter (1 Jan - 31 Mar) or summer (1 Jun - 31 Aug)")
-      ->check(CLI::IsMember({"winter", "summer"}));
+  cmd->add_option("--season", args->season,
+                  "winter (1 Jan - 31 Mar), summer (1 Jun - 31 Aug) or year (from 1 Jan; a seasonal heat pump's mode "
+                  "is the thermostat's changeover)")
+      ->check(CLI::IsMember({"winter", "summer", "year"}));
   cmd->add_option("--controller", args->controller, "rbc:C, schedule, nfq, nfq-paper, pmv-rule, nfq-network or oracle")->required();
   cmd->add_option("--tradeoff", args->tradeoff, "0 comfort only .. 1 energy only")->check(plugtherm::cli::kFiniteNumber);
   cmd->add_option("--seed", args->seed, "seed of every random choice")->check(plugtherm::cli::kCount);
@@ -148,7 +150,7 @@ void RegisterRunCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads,
                   "in-process zones stepped on this many threads (default: the cores); the results do not depend on it")
       ->check(plugtherm::cli::kCount);
-  cmd->add_option("--days", args->days, "only the first N days of the season")->check(CLI::Range(1, 92));
+  cmd->add_option("--days", args->days, "only the first N days of the season")->check(CLI::Range(1, 365));
   cmd->add_option("--json", args->json, "KPIs as JSON")->required();
   cmd->add_option("--occupant-preference", args->occupant_preference,
                   "an occupant per zone who feels neutral at this PMV (e.g. 0.4: likes it warm) and changes the set-point by hand")

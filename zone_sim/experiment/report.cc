@@ -7,23 +7,29 @@
 namespace plugtherm::sim::experiment {
 
 nlohmann::json ToJson(const Kpis& k) {
-  return {{"energy_kwh", k.energy_kwh},
-          {"energy_kwh_m2", k.energy_kwh_m2},
-          {"cost_eur", k.cost_eur},
-          {"mean_abs_pmv", k.mean_abs_pmv},
-          {"frac_abs_pmv_gt_0_5", k.frac_abs_pmv_gt_0_5},
-          {"frac_abs_pmv_gt_0_75", k.frac_abs_pmv_gt_0_75},
-          {"discomfort_kh", k.discomfort_kh},
-          {"occupied_steps", k.occupied_steps},
-          {"retrains", k.retrains},
-          {"terminal_events", k.terminal_events},
-          {"msatd", k.msatd},
-          {"network_decisions", k.network_decisions},
-          {"network_departures", k.network_departures},
-          {"model_decisions", k.model_decisions},
-          // Results never hold NaN: null when the run had no unoccupied step.
-          {"min_indoor_unoccupied_c", std::isfinite(k.min_indoor_unoccupied_c) ? nlohmann::json(k.min_indoor_unoccupied_c)
-                                                                                : nlohmann::json(nullptr)}};
+  nlohmann::json j = {{"energy_kwh", k.energy_kwh},
+                      {"energy_kwh_m2", k.energy_kwh_m2},
+                      {"cost_eur", k.cost_eur},
+                      {"mean_abs_pmv", k.mean_abs_pmv},
+                      {"frac_abs_pmv_gt_0_5", k.frac_abs_pmv_gt_0_5},
+                      {"frac_abs_pmv_gt_0_75", k.frac_abs_pmv_gt_0_75},
+                      {"discomfort_kh", k.discomfort_kh},
+                      {"occupied_steps", k.occupied_steps},
+                      {"retrains", k.retrains},
+                      {"terminal_events", k.terminal_events},
+                      {"msatd", k.msatd},
+                      {"network_decisions", k.network_decisions},
+                      {"network_departures", k.network_departures},
+                      {"model_decisions", k.model_decisions},
+                      // Results never hold NaN: null when the run had no unoccupied step.
+                      {"min_indoor_unoccupied_c", std::isfinite(k.min_indoor_unoccupied_c) ? nlohmann::json(k.min_indoor_unoccupied_c)
+                                                                                            : nlohmann::json(nullptr)}};
+  if (k.changeover) {
+    j["mode_changes"] = k.mode_changes;
+    j["wrong_mode_days"] = k.wrong_mode_days;
+    j["worst_week_wrong_mode_days"] = k.worst_week_wrong_mode_days;
+  }
+  return j;
 }
 
 nlohmann::json RunToJson(const RunOptions& o, const RunResult& r) {

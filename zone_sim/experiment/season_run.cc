@@ -6,6 +6,7 @@
 
 #include "core/util/random.h"
 #include "core/util/range_check.h"
+#include "zone_sim/experiment/mode_check.h"
 #include "zone_sim/experiment/season_loop.h"
 #include "zone_sim/zone/drivers.h"
 #include "zone_sim/zone/zone.h"
@@ -46,6 +47,10 @@ struct ZoneRun {
   int64_t over_05 = 0, over_075 = 0;
   std::optional<occupants::Occupant> occupant;
   double last_setpoint_c = 0;  // the thermostat's last set-point, what the occupant turns
+  // A year with a seasonal heat pump: the thermostat's changeover sets the zone's mode, judged
+  // day by day against the need (mode_check.h).
+  std::optional<control::Changeover> changeover;
+  std::optional<WrongModeDays> mode_days;
 };
 
 // The warm-up weeks before scoring hold the zone in a wide comfort band, so that every controller
@@ -79,6 +84,12 @@ void Finish(ZoneRun& z, const building::BuildingSpec& b) {
   k.retrains = s.retrains;
   k.terminal_events = s.terminal_events;
   k.msatd = s.msatd;
+  k.changeover = z.changeover.has_value();
+  if (z.changeover) k.mode_changes = z.changeover->changes();
+  if (z.mode_days) {
+    k.wrong_mode_days = z.mode_days->Total();
+    k.worst_week_wrong_mode_days = z.mode_days->WorstWeek();
+  }
 }
 
 Kpis Total(const std::vector<ZoneRun>& zones, const building::BuildingSpec& b) {
@@ -94,6 +105,10 @@ Kpis Total(const std::vector<ZoneRun>& zones, const building::BuildingSpec& b) {
     t.network_decisions += z.kpis.network_decisions;
     t.network_departures += z.kpis.network_departures;
     t.model_decisions += z.kpis.model_decisions;
+    t.changeover = z.kpis.changeover;
+    t.mode_changes += z.kpis.mode_changes;
+    t.wrong_mode_days += z.kpis.wrong_mode_days;
+    t.worst_week_wrong_mode_days = std::max(t.worst_week_wrong_mode_days, z.kpis.worst_week_wrong_mode_days);
     t.min_indoor_unoccupied_c = std::fmin(t.min_indoor_unoccupied_c, z.kpis.min_indoor_unoccupied_c);
     pmv += z.abs_pmv_sum;
     o5 += static_cast<double>(z.over_05);
@@ -155,11 +170,19 @@ Result<std::vector<ZoneRun>> MakeZones(const RunOptions& o, const std::vector<Zo
   for (const ZoneSetup& setup : setups) {
     auto controller = host.Make(setup);
     if (!controller.ok()) return controller.status();
-    zone::Zone zone(b, 21.0);
-    if (b.hvac.seasonal) zone.set_mode(o.season == Season::kWinter ? zone::HvacMode::kHeatingOnly : zone::HvacMode::kCoolingOnly);
+    constexpr double kInitialC = 21.0;
+    zone::Zone zone(b, kInitialC);
+    if (b.hvac.seasonal && o.season != Season::kYear)
+      zone.set_mode(o.season == Season::kWinter ? zone::HvacMode::kHeatingOnly : zone::HvacMode::kCoolingOnly);
     zones.push_back(ZoneRun{zone, std::move(controller).value(), DrawPeople(b, drivers, setup.config.seed ^ 0x9e3779b9ULL), 0.0, 0.0,
-                            std::nullopt, Kpis{}, 0.0, 0, 0, std::nullopt, setup.config.bounds.Clamp(21.0)});
+                            std::nullopt, Kpis{}, 0.0, 0, 0, std::nullopt, setup.config.bounds.Clamp(kInitialC), std::nullopt,
+                            std::nullopt});
     if (o.occupant) zones.back().occupant.emplace(*o.occupant, kYearStart + SeasonStartSecond(o.season));
+    if (b.hvac.seasonal && o.season == Season::kYear) {
+      ZoneRun& z = zones.back();
+      z.changeover.emplace(o.changeover, kInitialC, drivers.steps.front().outdoor_c);
+      z.zone.set_mode(z.changeover->cooling() ? zone::HvacMode::kCoolingOnly : zone::HvacMode::kHeatingOnly);
+    }
   }
   return zones;
 }
@@ -169,8 +192,8 @@ Result<std::vector<ZoneRun>> MakeZones(const RunOptions& o, const std::vector<Zo
 class SeasonZones final : public SteppedZones {
  public:
   SeasonZones(const RunOptions& o, const control::ControllerConfig& config, const Timeline& t, const zone::Drivers& d,
-              std::vector<ZoneRun>& zones, ControllerHost& host, RunResult& result)
-      : o_(o), config_(config), timeline_(t), drivers_(d), zones_(zones), host_(host), result_(result),
+              const std::vector<NeededSide>& needed, std::vector<ZoneRun>& zones, ControllerHost& host, RunResult& result)
+      : o_(o), config_(config), timeline_(t), drivers_(d), needed_(needed), zones_(zones), host_(host), result_(result),
         shared_ua_(o.building->shared_wall_area_m2 * o.building->shared_wall_u_w_m2k) {
     for (auto& air : air_) air.resize(zones.size());
     for (size_t i = 0; i < zones.size(); ++i) air_[0][i] = zones[i].zone.air_c();
@@ -189,8 +212,9 @@ class SeasonZones final : public SteppedZones {
     ctx.occupied = config_.IsOccupied(ctx.now);
     ctx.warm_up = config_.IsWarmUp(ctx.now);
     const double radiant = config_.radiant_sensor ? z.zone.mean_radiant_c() : std::numeric_limits<double>::quiet_NaN();
-    ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy, {},
-                       z.last_cooling};
+    // A seasonal unit reports its mode while idle, so that the rule's side follows a changeover.
+    const std::optional<bool> cooling = z.changeover && !z.last_cooling ? std::optional<bool>(z.changeover->cooling()) : z.last_cooling;
+    ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy, {}, cooling};
     ctx.device_running_s = z.last_running_s;
     ctx.zone = &z.zone;
     ctx.drivers = &drivers_;
@@ -222,12 +246,18 @@ class SeasonZones final : public SteppedZones {
     z.last_energy = r.electricity_kwh;
     z.last_running_s = r.running_s;
     z.last_cooling = r.cooling_w > 0 ? std::optional<bool>(true) : r.heating_w > 0 ? std::optional<bool>(false) : std::nullopt;
+    const bool cooled = z.zone.mode() == zone::HvacMode::kCoolingOnly;
+    if (z.changeover) TurnIfDue(z, s, civil.month, occupied, cmd.hvac, r);
     if (warmup) return Status::Ok();
     z.kpis.energy_kwh += r.electricity_kwh;
     const double cost_eur = r.electricity_kwh * PriceEurKwh(d);
     z.kpis.cost_eur += cost_eur;
     if (std::isfinite(cmd.setpoint_c)) z.last_setpoint_c = cmd.setpoint_c;
-    if (occupied) AccumulateComfort(z, r, *o_.building, config_.comfort, civil.month, o_.season == Season::kSummer);
+    if (occupied) AccumulateComfort(z, r, *o_.building, config_.comfort, civil.month, SummerBand(civil.month));
+    if (occupied && z.mode_days) {
+      const int64_t day = (s - timeline_.warmup_steps) / kStepsPerDay;
+      z.mode_days->Observe(static_cast<int>(day), cooled, needed_[static_cast<size_t>(day)]);
+    }
     if (!occupied) z.kpis.min_indoor_unoccupied_c = std::fmin(z.kpis.min_indoor_unoccupied_c, r.air_c);  // fmin skips NaN
     if (occupied && control::IsNetworkSource(cmd.source)) ++z.kpis.network_decisions;
     if (occupied && cmd.source == control::SetpointSource::kNetwork) ++z.kpis.network_departures;
@@ -237,6 +267,29 @@ class SeasonZones final : public SteppedZones {
   }
 
  private:
+  // The comfort band of the season, or in a year of the summer-clothing months.
+  bool SummerBand(int month) const {
+    return o_.season == Season::kYear ? config_.comfort.IsSummer(month) : o_.season == Season::kSummer;
+  }
+  // The thermostat's changeover sees the step as the thermostat measured it, and sets the mode of
+  // the next. Its clock counts steps: the warm-up week's dates are the end of the same year.
+  void TurnIfDue(ZoneRun& z, int64_t s, int month, bool occupied, const zone::HvacCommand& cmd,
+                 const zone::ZoneStepResult& r) const {
+    control::ChangeoverReading c;
+    c.time = s * kStepSeconds;
+    c.indoor_c = r.air_c;
+    c.occupied = occupied;
+    c.ran_cooling = z.last_cooling;
+    c.running_s = r.running_s;
+    const double setpoint = z.changeover->cooling() ? cmd.cooling_setpoint_c : cmd.heating_setpoint_c;
+    if (std::isfinite(setpoint)) c.setpoint_c = setpoint;
+    if (occupied) {
+      const double radiant = config_.radiant_sensor ? r.mean_radiant_c : std::numeric_limits<double>::quiet_NaN();
+      if (auto pmv = config_.comfort.Pmv(r.air_c, r.relative_humidity_pct, radiant, month); pmv.ok()) c.pmv = *pmv;
+    }
+    z.changeover->Observe(c);
+    z.zone.set_mode(z.changeover->cooling() ? zone::HvacMode::kCoolingOnly : zone::HvacMode::kHeatingOnly);
+  }
   double PriceEurKwh(const zone::DriverStep& d) const {
     return o_.tariff != nullptr ? o_.tariff->MeanEurKwh(d.seconds_of_year, kStepSeconds) : tariff::kDefaultFlatEurKwh;
   }
@@ -272,6 +325,7 @@ class SeasonZones final : public SteppedZones {
   const control::ControllerConfig& config_;
   const Timeline& timeline_;
   const zone::Drivers& drivers_;
+  const std::vector<NeededSide>& needed_;  // per scored day; empty without a changeover
   std::vector<ZoneRun>& zones_;
   ControllerHost& host_;
   RunResult& result_;
@@ -290,11 +344,12 @@ double SecondsSince(std::chrono::steady_clock::time_point t) {
 Result<Season> ParseSeason(const std::string& text) {
   if (text == "winter") return Season::kWinter;
   if (text == "summer") return Season::kSummer;
-  return Status::InvalidArgument(fmt::format("unknown season '{}' (winter or summer)", text));
+  if (text == "year") return Season::kYear;
+  return Status::InvalidArgument(fmt::format("unknown season '{}' (winter, summer or year)", text));
 }
-const char* ToString(Season s) { return s == Season::kWinter ? "winter" : "summer"; }
-int64_t SeasonStartSecond(Season s) { return s == Season::kWinter ? 0 : 151LL * 86400; }
-int SeasonDays(Season s) { return s == Season::kWinter ? 90 : 92; }
+const char* ToString(Season s) { return s == Season::kWinter ? "winter" : s == Season::kSummer ? "summer" : "year"; }
+int64_t SeasonStartSecond(Season s) { return s == Season::kSummer ? 151LL * 86400 : 0; }
+int SeasonDays(Season s) { return s == Season::kWinter ? 90 : s == Season::kSummer ? 92 : 365; }
 
 Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& o) {
   if (o.building == nullptr || o.weather == nullptr) return Status::InvalidArgument("run: building and weather are required");
@@ -307,6 +362,7 @@ Result<std::vector<ZoneSetup>> PlanZones(const RunOptions& o) {
   // Every controller's settings pass the controller's rule, the rule-based ones too (their
   // tradeoff is reported), and the controller's period is the simulator's step.
   if (Status s = control::ValidateControllerConfig(config); !s.ok()) return Status::InvalidArgument("run: " + s.message());
+  if (Status s = control::ValidateChangeoverOptions(o.changeover); !s.ok()) return Status::InvalidArgument("run: " + s.message());
   if (o.occupant) {
     if (o.controller.kind != controllers::ControllerSpec::Kind::kNfq)
       return Status::InvalidArgument("run: an occupant changes the set-point through a learning controller's manual path "
@@ -336,10 +392,16 @@ Result<RunResult> RunSeason(const RunOptions& o, ControllerHost* host) {
   auto made = MakeZones(o, *setups, drivers, *host);
   if (!made.ok()) return made.status();
   std::vector<ZoneRun> zones = std::move(made).value();
+  std::vector<NeededSide> needed;
+  if (zones.front().changeover) {
+    needed = NeededSides(*o.building, setups->front().config, drivers, zones.front().people, timeline.warmup_steps, timeline.days,
+                         kStepsPerDay);
+    for (ZoneRun& z : zones) z.mode_days.emplace(timeline.days);
+  }
 
   RunResult result;
   result.seed = o.seed;
-  SeasonZones stepped(o, setups->front().config, timeline, drivers, zones, *host, result);
+  SeasonZones stepped(o, setups->front().config, timeline, drivers, needed, zones, *host, result);
   const size_t n = zones.size();
   result.threads = static_cast<int>(std::min<int64_t>(o.threads, static_cast<int64_t>(n)));
   const bool lockstep = stepped.coupled();

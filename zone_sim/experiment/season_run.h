@@ -1,5 +1,5 @@
 // One experiment of the paper's protocol: a season (winter 1 Jan - 31 Mar, summer 1 Jun -
-// 31 Aug) of 10-minute steps on one or several zones, each under its own controller, after a
+// 31 Aug, or a whole year from 1 Jan) of 10-minute steps on one or several zones, each under its own controller, after a
 // week's warm-up under a plain thermostat, with the KPIs of DESIGN.md section 6.
 // In-process: this layer neither includes nor links Fast DDS. A distributed run (an edge agent
 // per zone over DDS) is zone_sim/distributed/distributed_run.h, which drives this same loop.
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/control/changeover.h"
 #include "core/control/controller_config.h"
 #include "core/tariff/tariff.h"
 #include "zone_sim/building/building_spec.h"
@@ -21,11 +22,14 @@
 
 namespace plugtherm::sim::experiment {
 
-enum class Season { kWinter, kSummer };
+// Winter heats and summer cools a seasonal heat pump, as the paper's seasons do; a year leaves
+// its mode to the thermostat's automatic changeover (control/changeover.h), which every
+// controller shares, so that none is told the season.
+enum class Season { kWinter, kSummer, kYear };
 Result<Season> ParseSeason(const std::string& text);
 const char* ToString(Season s);
 int64_t SeasonStartSecond(Season s);  // seconds of the year
-int SeasonDays(Season s);             // 90 or 92
+int SeasonDays(Season s);             // 90, 92 or 365
 
 struct RunOptions {
   const building::BuildingSpec* building = nullptr;
@@ -47,6 +51,8 @@ struct RunOptions {
   // One occupant per zone who changes the set-point by hand (learning controllers only).
   std::optional<occupants::OccupantSpec> occupant;
   std::function<void(int day, int days)> progress;  // called after each simulated day
+  // The thermostat's changeover in a year with a seasonal heat pump (every controller's).
+  control::ChangeoverOptions changeover;
 };
 
 struct Kpis {
@@ -70,6 +76,12 @@ struct Kpis {
   // The coldest room air while unoccupied (NaN: no such step): an idle zone is heated to the
   // frost limit (control::kDefaultFrostProtectionC), its energy counted.
   double min_indoor_unoccupied_c = NAN;
+  // A year with a seasonal heat pump (zone_sim/experiment/mode_check.h): the changeover's mode
+  // switches, the days it worked the wrong way, and the most such days in one week.
+  bool changeover = false;  // false: the season set the mode, and the three are not reported
+  int64_t mode_changes = 0;
+  int64_t wrong_mode_days = 0;
+  int64_t worst_week_wrong_mode_days = 0;
 };
 
 struct TrajectoryPoint {
