@@ -13,6 +13,7 @@ PACKAGES=(
   libncurses-dev gnuplot-nox tmux procps iproute2 nftables iptables libnetfilter-queue-dev
   libmosquitto-dev mosquitto mosquitto-clients openssl
   cyclonedds-dev cyclonedds-tools
+  slurm-wlm munge
 )
 
 missing=()

@@ -22,6 +22,7 @@ add_library(plugtherm_sim STATIC
   experiment/table1_report.cc
   experiment/objective.cc
   experiment/compare.cc
+  experiment/run_summary.cc
   experiment/compare_report.cc
   controllers/controller_factory.cc
   controllers/nfq_zone_controller.cc
@@ -42,6 +43,11 @@ add_library(plugtherm_sim_distributed STATIC
 )
 target_link_libraries(plugtherm_sim_distributed PUBLIC plugtherm_sim plugtherm_dds plugtherm_mqtt)
 
+# Sweeps on a cluster: a comparison's runs as one Slurm job array (compare --slurm).
+add_library(plugtherm_sim_cluster STATIC cluster/slurm_runner.cc)
+target_link_libraries(plugtherm_sim_cluster PUBLIC plugtherm_core)
+target_include_directories(plugtherm_sim_cluster PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_executable(plugtherm-sim
   cli/main.cc
   cli/data_paths.cc
@@ -53,6 +59,7 @@ add_executable(plugtherm-sim
   cli/table1_command.cc
   cli/gnuplot.cc
   cli/compare_command.cc
+  cli/compare_on_slurm.cc
 )
 target_compile_definitions(plugtherm-sim PRIVATE PLUGTHERM_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(plugtherm-sim PRIVATE plugtherm_sim_distributed plugtherm_toy CLI11::CLI11)
+target_link_libraries(plugtherm-sim PRIVATE plugtherm_sim_distributed plugtherm_sim_cluster plugtherm_toy CLI11::CLI11)

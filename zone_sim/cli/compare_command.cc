@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "zone_sim/cli/compare_on_slurm.h"
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/cli/scenario_inputs.h"
 #include "zone_sim/experiment/compare.h"
@@ -25,6 +26,7 @@ struct CompareArgs {
   int days = 0;
   int threads = 2;
   std::optional<int> precondition_hours;
+  SlurmArgs slurm;
 };
 
 Result<uint64_t> ParseSeed(const std::string& text) {
@@ -80,6 +82,11 @@ int RunCompareCommand(const CompareArgs& a) {
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { PrintErr("{}\n", line); };
+  if (a.slurm.task) return RunSlurmTask(o, a.slurm);
+  if (!a.slurm.dir.empty()) {
+    if (Status s = RunOnSlurm(o, a.slurm); !s.ok()) return Fail(s);
+    PrintErr("compare: {} runs as a Slurm job array in {}\n", experiment::CompareJobCount(o), a.slurm.dir);
+  }
   auto r = experiment::RunCompare(o);
   if (!r.ok()) return Fail(r.status());
   if (!a.json.empty()) {
@@ -106,6 +113,11 @@ void RegisterCompareCommand(CLI::App& app) {
   cmd->add_option("--precondition-hours", args->precondition_hours,
                   "every controller may run the heat pump this many hours before occupancy (key precondition_hours)");
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));
+  CLI::Option* slurm = cmd->add_option("--slurm", args->slurm.dir,
+                                       "hand the runs to Slurm as one job array (sbatch), sharing this folder; the same report");
+  cmd->add_option("--slurm-partition", args->slurm.partition, "the partition to submit to (default: the cluster's)")->needs(slurm);
+  // The array's task: the same command line and its number (set by the job's script).
+  cmd->add_option("--slurm-task", args->slurm.task, "")->needs(slurm)->check(CLI::Range(0, 1000000))->group("");
   cmd->final_callback([args] { throw CLI::RuntimeError(RunCompareCommand(*args)); });
 }
 

@@ -22,7 +22,7 @@ struct Job {
   int tradeoff_index;  // into CompareOptions::tradeoffs, or -1
   std::string controller;
   int warm_up_hours = -1;  // a baseline's start time; -1: the controller's config's
-  RunResult result;
+  RunSummary result;
   Status status;
 };
 
@@ -52,7 +52,7 @@ std::vector<Job> PlanJobs(const CompareOptions& o) {
   return jobs;
 }
 
-Status RunJob(const CompareOptions& o, Job& j) {
+Result<RunSummary> RunJob(const CompareOptions& o, const Job& j) {
   auto spec = controllers::ParseControllerSpec(j.controller);
   if (!spec.ok()) return spec.status();
   RunOptions r;
@@ -70,8 +70,7 @@ Status RunJob(const CompareOptions& o, Job& j) {
   r.record_trajectory = true;
   auto result = RunSeason(r);
   if (!result.ok()) return result.status();
-  j.result = std::move(result).value();
-  return Status::Ok();
+  return Summarise(*result, o.first_days);
 }
 
 Spread MakeSpread(std::vector<double> values) {
@@ -94,7 +93,7 @@ class SeasonRuns {
     for (const Job& j : jobs)
       if (j.season == s) runs_.push_back(&j);
   }
-  const RunResult& Get(const std::string& controller, size_t seed, int tradeoff, int hours = -1) const {
+  const RunSummary& Get(const std::string& controller, size_t seed, int tradeoff, int hours = -1) const {
     const int want = hours >= 0 ? hours : nfq_hours_;
     for (const Job* j : runs_)
       if (j->controller == controller && j->seed_index == seed && (j->tradeoff_index == tradeoff || j->tradeoff_index < 0) &&
@@ -106,21 +105,21 @@ class SeasonRuns {
  private:
   std::vector<const Job*> runs_;
   int nfq_hours_;
-  RunResult empty_;
+  RunSummary empty_;
 };
 
 struct SeedNorms {
   Normaliser season, first_days;
 };
 
-SeedNorms NormsOf(const SeasonRuns& runs, size_t seed, int first_days, bool billed) {
+SeedNorms NormsOf(const SeasonRuns& runs, size_t seed, bool billed) {
   SeedNorms n{{0, 0}, {0, 0}};
   int count = 0;
   for (double c = kFixedFrom; c <= kFixedTo; c += 1, ++count) {
-    const RunResult& r = runs.Get(fmt::format("rbc:{:g}", c), seed, -1);
+    const RunSummary& r = runs.Get(fmt::format("rbc:{:g}", c), seed, -1);
     n.season.energy_kwh += EnergyTerm(r.total.energy_kwh, r.total.cost_eur, billed);
     n.season.abs_pmv += r.total.mean_abs_pmv;
-    const Window w = FirstDays(r, first_days);
+    const Window& w = r.first_days;
     n.first_days.energy_kwh += EnergyTerm(w.energy_kwh, w.cost_eur, billed);
     n.first_days.abs_pmv += w.mean_abs_pmv;
   }
@@ -137,15 +136,15 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
   const bool billed = o.tariff != nullptr;
   std::vector<double> j, fj, e, cost, p, over, changes, reversals, retrains, learnt, network;
   for (size_t k = 0; k < o.seeds.size(); ++k) {
-    const RunResult& r = runs.Get(controller, k, t, hours);
+    const RunSummary& r = runs.Get(controller, k, t, hours);
     j.push_back(Objective(tr, EnergyTerm(r.total.energy_kwh, r.total.cost_eur, billed), r.total.mean_abs_pmv, norms[k].season));
-    const Window w = FirstDays(r, o.first_days);
+    const Window& w = r.first_days;
     fj.push_back(Objective(tr, EnergyTerm(w.energy_kwh, w.cost_eur, billed), w.mean_abs_pmv, norms[k].first_days));
     e.push_back(r.total.energy_kwh);
     cost.push_back(r.total.cost_eur);
     p.push_back(r.total.mean_abs_pmv);
     over.push_back(r.total.frac_abs_pmv_gt_0_75);
-    const SetpointMoves m = CountMoves(r);
+    const SetpointMoves& m = r.moves;
     changes.push_back(m.changes_per_day);
     reversals.push_back(m.reversals_per_day);
     retrains.push_back(static_cast<double>(r.total.retrains));
@@ -196,7 +195,7 @@ ControllerRow BestStartRow(const CompareOptions& o, const SeasonRuns& runs, cons
 CompareCell MakeCell(const CompareOptions& o, const std::vector<Job>& jobs, Season s, int t) {
   const SeasonRuns runs(jobs, s, o.nfq.precondition_hours);
   std::vector<SeedNorms> norms;
-  for (size_t k = 0; k < o.seeds.size(); ++k) norms.push_back(NormsOf(runs, k, o.first_days, o.tariff != nullptr));
+  for (size_t k = 0; k < o.seeds.size(); ++k) norms.push_back(NormsOf(runs, k, o.tariff != nullptr));
   CompareCell cell;
   cell.season = s;
   cell.tradeoff = o.tradeoffs[static_cast<size_t>(t)];
@@ -236,17 +235,32 @@ const ControllerRow* CompareCell::Find(const std::string& controller) const {
   return nullptr;
 }
 
-Result<CompareResult> RunCompare(const CompareOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
+Status CheckCompareOptions(const CompareOptions& o) {
   if (o.building == nullptr || o.weather == nullptr) return Status::InvalidArgument("compare: building and weather are required");
   if (o.seeds.empty() || o.seasons.empty() || o.tradeoffs.empty())
     return Status::InvalidArgument("compare: at least one season, seed and trade-off");
-  std::vector<Job> jobs = PlanJobs(o);
+  return Status::Ok();
+}
+
+size_t CompareJobCount(const CompareOptions& o) { return PlanJobs(o).size(); }
+
+Result<RunSummary> RunCompareJob(const CompareOptions& o, size_t index) {
+  if (Status s = CheckCompareOptions(o); !s.ok()) return s;
+  const std::vector<Job> jobs = PlanJobs(o);
+  if (index >= jobs.size()) return Status::InvalidArgument(fmt::format("compare: run {} of a plan of {}", index, jobs.size()));
+  return RunJob(o, jobs[index]);
+}
+
+namespace {
+
+void RunHere(const CompareOptions& o, std::vector<Job>& jobs) {
   std::mutex report;
   size_t done = 0;
   ParallelFor(jobs.size(), o.threads, [&](size_t i) {
     Job& j = jobs[i];
-    j.status = RunJob(o, j);
+    auto summary = RunJob(o, j);
+    j.status = summary.status();
+    if (summary.ok()) j.result = *summary;
     std::lock_guard<std::mutex> lock(report);
     ++done;
     if (o.progress) {
@@ -255,6 +269,28 @@ Result<CompareResult> RunCompare(const CompareOptions& o) {
                              o.seeds[j.seed_index], j.result.wall_seconds));
     }
   });
+}
+
+Status RunElsewhere(const CompareOptions& o, std::vector<Job>& jobs) {
+  auto summaries = o.run_jobs(jobs.size());
+  if (!summaries.ok()) return summaries.status();
+  if (summaries->size() != jobs.size())
+    return Status::Internal(fmt::format("compare: {} results for {} runs", summaries->size(), jobs.size()));
+  for (size_t i = 0; i < jobs.size(); ++i) jobs[i].result = (*summaries)[i];
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<CompareResult> RunCompare(const CompareOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  if (Status s = CheckCompareOptions(o); !s.ok()) return s;
+  std::vector<Job> jobs = PlanJobs(o);
+  if (o.run_jobs) {
+    if (Status s = RunElsewhere(o, jobs); !s.ok()) return s;
+  } else {
+    RunHere(o, jobs);
+  }
   for (const Job& j : jobs)
     if (!j.status.ok()) return j.status;
   CompareResult result;

@@ -12,6 +12,7 @@
 
 #include "core/control/controller_config.h"
 #include "zone_sim/experiment/objective.h"
+#include "zone_sim/experiment/run_summary.h"
 #include "zone_sim/experiment/season_run.h"
 
 namespace plugtherm::sim::experiment {
@@ -41,6 +42,10 @@ struct CompareOptions {
   int first_days = 7;               // the "first week" window
   int threads = 2;
   std::function<void(const std::string&)> progress;
+  // Where the runs happen. Empty: here, on `threads` threads. Else it is handed the plan's run
+  // count and returns every run's summary in plan order, each made by RunCompareJob(options, i)
+  // elsewhere (a cluster's task, zone_sim/cluster/slurm_runner.h); the report is the same.
+  std::function<Result<std::vector<RunSummary>>(size_t runs)> run_jobs;
 };
 
 // One quantity over the seeds.
@@ -82,5 +87,11 @@ struct CompareResult {
 };
 
 Result<CompareResult> RunCompare(const CompareOptions& options);
+
+// The plan's runs, numbered 0..CompareJobCount - 1 in the order RunCompare makes them: the
+// plan depends on the options alone, so a task given the same options and its number runs the
+// same run as the in-process comparison would.
+size_t CompareJobCount(const CompareOptions& options);
+Result<RunSummary> RunCompareJob(const CompareOptions& options, size_t index);
 
 }  // namespace plugtherm::sim::experiment
