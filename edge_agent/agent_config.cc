@@ -272,8 +272,13 @@ Status ReadHomeKeys(const toml::table& top, TomlKeys& k, const std::string& path
     dk.String("running_field", h.device.running_field);
     dk.String("time_field", h.device.time_field);
     dk.Number("rated_power_w", h.device.rated_power_w, 0, kMaxRatedPowerW);
+    dk.String("changeover", h.device.changeover);
+    dk.Number("changeover_evidence_s", h.device.changeover_options.evidence_s);
     if (!h.device.running_topic.empty() && !IsPlainTopic(h.device.running_topic)) dk.Refuse("running_topic", "a topic without wildcards");
+    if (h.device.changeover != "months" && !h.device.AutoChangeover()) dk.Refuse("changeover", "\"months\" or \"auto\"");
     if (Status s = dk.Finish(); !s.ok()) return s;
+    if (Status s = control::ValidateChangeoverOptions(h.device.changeover_options); !s.ok())
+      return Status::InvalidArgument(fmt::format("{}: [device] {}", path, s.message()));
   }
   if (const toml::table* t = SubTable(top, k, "presence")) {
     TomlKeys pk(*t, path, "presence");

@@ -45,6 +45,7 @@ Status HomeLink::FillReadings(control::Observation& obs, int64_t wall_s, int64_t
   Status s = readings_.Fill(obs, wall_s);
   device_now_s_ = static_cast<double>(StatesOverMqtt() ? state_time_s : wall_s);
   const double running_s = device_.TakeRunningSeconds(device_now_s_);
+  last_running_s_ = running_s;
   if (!metered_ && device_.known() && config_.home.device.rated_power_w > 0)
     obs.energy_kwh = config_.home.device.rated_power_w / 1000.0 * running_s / 3600.0;
   // The device's own word on which way it ran wins over the state's (a house over MQTT).
@@ -275,7 +276,26 @@ void HomeLink::SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c)
   PublishAction(off, last_indoor_c_);
 }
 
-bool HomeLink::Cooling(LocalSeconds local_now) const { return config_.controller.comfort.IsSummer(ToCivil(local_now).month); }
+bool HomeLink::Cooling(LocalSeconds local_now) const {
+  return changeover_ ? changeover_->cooling() : config_.controller.comfort.IsSummer(ToCivil(local_now).month);
+}
+
+void HomeLink::ObserveForChangeover(const control::Observation& measured, const control::Decision& d, LocalSeconds local_now,
+                                    bool occupied) {
+  const bool was_cooling = changeover_->cooling();
+  control::ChangeoverReading r;
+  r.time = local_now;
+  r.indoor_c = measured.indoor_c;
+  r.occupied = occupied;
+  if (std::isfinite(d.pmv)) r.pmv = d.pmv;
+  r.ran_cooling = measured.cooling;
+  r.running_s = last_running_s_;
+  r.setpoint_c = d.setpoint_c;
+  changeover_->Observe(r);
+  if (changeover_->cooling() != was_cooling)
+    log_(fmt::format("changeover: {} from now on (indoor {:.1f} C, PMV {:.2f})", changeover_->cooling() ? "cooling" : "heating",
+                     measured.indoor_c, d.pmv));
+}
 
 SetpointCommand HomeLink::Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,
                                   LocalSeconds local_now) const {
@@ -301,6 +321,13 @@ control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control:
     manual_c_.reset();
     SaveSettings();
   }
+  if (config_.home.device.AutoChangeover() && !changeover_) {
+    changeover_ = measured.cooling ? control::Changeover(config_.home.device.changeover_options, *measured.cooling)
+                                   : control::Changeover(config_.home.device.changeover_options, measured.indoor_c, measured.outdoor_c);
+  }
+  // A device switched between heating and cooling says which way it works while idle too, so the
+  // rule's side follows the changeover.
+  if (changeover_ && !obs.cooling) obs.cooling = changeover_->cooling();
   control::Decision d;
   if (mode_ == HvacMode::kOff) {
     d = cycle.StepManual(obs, cycle.setpoint_c());
@@ -309,6 +336,7 @@ control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control:
     d = manual_c_ ? cycle.StepManual(obs, *manual_c_) : cycle.Step(obs);
   }
   learnt_preference_ = cycle.preference();  // a manual change just closed may have moved it
+  if (changeover_) ObserveForChangeover(measured, d, local_now, obs.present.value_or(cycle.config().IsOccupied(local_now)));
   d = safety_.Apply(d, obs, local_now, Cooling(local_now), mode_ == HvacMode::kOff);
   if (!safety_.reason().empty() && safety_.reason() != last_safety_log_) log_(safety_.reason());
   last_safety_log_ = safety_.reason();

@@ -72,8 +72,13 @@ class HomeLink {
   double ReportClockS(int64_t wall_s) const { return StatesOverMqtt() ? device_now_s_ : static_cast<double>(wall_s); }
   // `setpoint_c`: the cycle's, what an Off command carries (a valve wants a number with "off").
   void SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c);
-  // The season's side at `local_now`: the device cools (ComfortAssumptions::IsSummer).
+  // Whether the device cools at `local_now`: the changeover's side ([device] changeover = "auto"),
+  // else the summer months' (ComfortAssumptions::IsSummer).
   bool Cooling(LocalSeconds local_now) const;
+  // [device] changeover = "auto": the step's readings and decision to the changeover, which may
+  // turn the device's mode for the next step.
+  void ObserveForChangeover(const control::Observation& measured, const control::Decision& d, LocalSeconds local_now,
+                            bool occupied);
   SetpointCommand Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,
                           LocalSeconds local_now) const;
   // action_topic for `command`: the device's word when it reports one (HvacAction).
@@ -95,6 +100,10 @@ class HomeLink {
   PriceState price_;
   double cost_eur_ = 0;  // the energy of every step at its price, since the agent started
   double device_now_s_ = 0;  // the clock of a device report that carries no time of its own
+  double last_running_s_ = 0;  // the device's running time in the step just ended
+  // [device] changeover = "auto": made at the first decision, on the side the device reports
+  // (it keeps its own mode across the agent's restarts), else on the weather's.
+  std::optional<control::Changeover> changeover_;
   bool metered_ = false;  // an energy reading is configured
   std::unique_ptr<mqtt::Client> client_;
   std::vector<std::unique_ptr<SetpointSink>> sinks_;

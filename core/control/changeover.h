@@ -60,6 +60,8 @@ class Changeover {
   // Starts on the side that works against the weather: heating while it is colder outdoors than
   // in, else cooling (the first reading of a southern January cools).
   Changeover(ChangeoverOptions options, double first_indoor_c, double first_outdoor_c);
+  // Starts on a known side (the device's own mode).
+  Changeover(ChangeoverOptions options, bool cooling) : options_(options), cooling_(cooling) {}
 
   void Observe(const ChangeoverReading& r);
   bool cooling() const { return cooling_; }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "core/control/changeover.h"
 #include "core/util/status.h"
 
 namespace plugtherm::edge {
@@ -22,6 +23,12 @@ struct DeviceConfig {
   // reports is timed by its own clock, whatever the broker's delays.
   std::string time_field;
   double rated_power_w = 0;   // [device] rated_power_w; 0: unknown, no energy estimate
+  // [device] changeover: "months" (the controller's summer months say when the device cools) or
+  // "auto" (the thermostat's changeover from the room, core/control/changeover.h: for a heat pump
+  // switched between heating and cooling, no month rule); changeover_evidence_s its evidence_s.
+  std::string changeover = "months";
+  control::ChangeoverOptions changeover_options;
+  bool AutoChangeover() const { return changeover == "auto"; }
 };
 
 // One report: running or idle, and which way when the device says (Observation::cooling).

@@ -470,6 +470,25 @@ TEST_F(HomeMqtt, TheDeviceSaysWhatItDoesAndWhatItUses) {
   EXPECT_EQ(idle_kwh, 0.0);
 }
 
+// A heat pump switched between heating and cooling, with [device] changeover = "auto": it starts
+// heating a cold day's room, and when the sun takes the room past comfort with the heat idle,
+// the thermostat turns it to cooling from what it measures, in a month the calendar calls winter
+// or summer alike.
+TEST_F(HomeMqtt, AnAutoChangeoverCoolsARoomTheSunWarmed) {
+  StartAgent(4, "[device]\nrunning_topic = \"test/trv\"\nrunning_field = \"running_state\"\nchangeover = \"auto\"\n"
+                "changeover_evidence_s = 3\n");
+  ha_->Publish("test/trv", R"({"running_state": "idle"})", true);
+  EXPECT_TRUE(ha_->WaitFor("test/trv/set", [](const std::string& p) { return json::parse(p)["system_mode"] == "heat"; }))
+      << ha_->Last("test/trv/set") << Log();
+  WriteSensor("in_temp_input", "30500\n");
+  for (int i = 0; i < 30 && ha_->Last("test/trv/set").find("\"cool\"") == std::string::npos; ++i) {
+    OutdoorReports();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  EXPECT_NE(ha_->Last("test/trv/set").find("\"system_mode\": \"cool\""), std::string::npos) << ha_->Last("test/trv/set") << Log();
+  EXPECT_NE(Log().find("changeover: cooling from now on"), std::string::npos) << Log();
+}
+
 // A Home Assistant person over mqtt_statestream: "not_home" switches the device off in hours the
 // schedule calls occupied (all of them here), "home" brings it back, nonsense is refused.
 TEST_F(HomeMqtt, APresenceSensorWinsOverTheSchedule) {
