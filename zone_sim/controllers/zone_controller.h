@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/control/decision_cycle.h"
+#include "core/tariff/tariff.h"
 #include "zone_sim/zone/drivers.h"
 #include "zone_sim/zone/zone.h"
 
@@ -31,6 +32,8 @@ struct StepContext {
   // Seconds the heat pump ran during the step before (zone::ZoneStepResult::running_s): what a
   // house without an energy meter tells its thermostat instead (run --no-energy-meter).
   double device_running_s = 0;
+  // The run's tariff (null: none, J's energy term is kWh): the oracle plans with the prices ahead.
+  const tariff::Tariff* tariff = nullptr;
 };
 
 struct ControllerCommand {

@@ -216,6 +216,7 @@ class SeasonZones final : public SteppedZones {
     const std::optional<bool> cooling = z.changeover && !z.last_cooling ? std::optional<bool>(z.changeover->cooling()) : z.last_cooling;
     ctx.observation = {d.outdoor_c, d.ghi_w_m2, z.zone.relative_humidity_pct(), z.zone.air_c(), radiant, z.last_energy, {}, cooling};
     ctx.device_running_s = z.last_running_s;
+    ctx.tariff = o_.tariff;
     ctx.zone = &z.zone;
     ctx.drivers = &drivers_;
     ctx.people = &z.people;

@@ -377,6 +377,31 @@ TEST(SeasonRun, OracleBeatsTheMeanOfFixedSetpointsInBothObjectives) {
   EXPECT_LT(oracle.total.mean_abs_pmv, 0.5 * pmv);
 }
 
+// The oracle plans the day ahead and picks its own start time within the warm-up hours: with
+// comfort alone it is more comfortable than every fixed set-point at every start time, and with
+// energy alone it uses no more than the lowest set-point that never warms up (within the first
+// morning's walk down from its initial set-point; with no start time of its own it used 22 % more).
+TEST(SeasonRun, TheOraclePlansTheDayAndItsStartTime) {
+  auto run = [](const std::string& controller, double tradeoff, int hours) {
+    RunOptions o;
+    o.building = &Athens().building;
+    o.weather = &Athens().weather;
+    o.days = 14;
+    o.controller = *controllers::ParseControllerSpec(controller);
+    o.config.tradeoff = tradeoff;
+    o.config.precondition_hours = hours;
+    auto r = RunSeason(o);
+    EXPECT_TRUE(r.ok()) << r.status().ToString();
+    return r->total;
+  };
+  const Kpis comfort = run("oracle", 0, 4), thrift = run("oracle", 1, 4);
+  for (int sp = 20; sp <= 27; ++sp)
+    for (int hours = 0; hours <= 4; ++hours)
+      EXPECT_LT(comfort.mean_abs_pmv, run("rbc:" + std::to_string(sp), 0, hours).mean_abs_pmv) << sp << " C, " << hours << " h";
+  const Kpis lowest = run(fmt::format("rbc:{:g}", control::ControllerConfig{}.bounds.min_c), 1, 0);
+  EXPECT_LE(thrift.energy_kwh, lowest.energy_kwh * 1.005);
+}
+
 TEST(SeasonRun, RejectsBadOptions) {
   RunOptions o;
   EXPECT_FALSE(RunSeason(o).ok());
