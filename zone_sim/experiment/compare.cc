@@ -134,7 +134,8 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
                       const std::string& controller, int t, int hours = -1) {
   const double tr = o.tradeoffs[static_cast<size_t>(t)];
   const bool billed = o.tariff != nullptr;
-  std::vector<double> j, fj, e, cost, p, over, changes, reversals, retrains, learnt, network;
+  std::vector<double> j, fj, e, cost, p, over, changes, reversals, retrains, learnt, network, wrong, worst;
+  bool changeover = false;
   for (size_t k = 0; k < o.seeds.size(); ++k) {
     const RunSummary& r = runs.Get(controller, k, t, hours);
     j.push_back(Objective(tr, EnergyTerm(r.total.energy_kwh, r.total.cost_eur, billed), r.total.mean_abs_pmv, norms[k].season));
@@ -151,6 +152,9 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
     const double occupied = static_cast<double>(std::max<int64_t>(r.total.occupied_steps, 1));
     network.push_back(static_cast<double>(r.total.network_decisions) / occupied);
     learnt.push_back(static_cast<double>(r.total.network_decisions + r.total.model_decisions) / occupied);
+    changeover |= r.total.changeover;
+    wrong.push_back(static_cast<double>(r.total.wrong_mode_days));
+    worst.push_back(static_cast<double>(r.total.worst_week_wrong_mode_days));
   }
   ControllerRow row;
   row.controller = controller;
@@ -166,6 +170,11 @@ ControllerRow MakeRow(const CompareOptions& o, const SeasonRuns& runs, const std
   row.retrains = MakeSpread(retrains);
   row.learnt_share = MakeSpread(learnt);
   row.network_share = MakeSpread(network);
+  row.changeover = changeover;
+  if (changeover) {
+    row.wrong_mode_days = MakeSpread(wrong);
+    row.worst_week_wrong_mode_days = MakeSpread(worst);
+  }
   row.admissible = row.share_over_075.mean <= kAdmissibleShareOver075;
   double e_rbc = 0, p_rbc = 0;
   for (const SeedNorms& n : norms) {

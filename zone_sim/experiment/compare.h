@@ -60,6 +60,10 @@ struct ControllerRow {
   // Shares of the occupied steps whose move the learnt parts chose: the response model or the
   // network (learnt), the network alone (network).
   Spread learnt_share, network_share;
+  // A year with a seasonal heat pump (Kpis::changeover): days in the wrong mode, and the worst
+  // week's; empty spreads otherwise.
+  bool changeover = false;
+  Spread wrong_mode_days, worst_week_wrong_mode_days;
   double energy_savings_pct = 0, comfort_savings_pct = 0;  // of the means, against the RBC mean
   double oracle_share = 0;                                  // (1 - J) / (1 - J_oracle), of the means
   bool admissible = false;  // mean share of |PMV| > 0.75 at most 5 %

@@ -18,7 +18,7 @@ nlohmann::json ToJson(const Spread& s) {
 }
 
 nlohmann::json ToJson(const ControllerRow& r) {
-  return {{"controller", r.controller},
+  nlohmann::json j = {{"controller", r.controller},
           {"warm_up_hours", r.warm_up_hours >= 0 ? nlohmann::json(r.warm_up_hours) : nlohmann::json(nullptr)},
           {"j", ToJson(r.j)},
           {"first_week_j", ToJson(r.first_days_j)},
@@ -35,6 +35,22 @@ nlohmann::json ToJson(const ControllerRow& r) {
           {"comfort_savings_pct", Number(r.comfort_savings_pct)},
           {"oracle_share", Number(r.oracle_share)},
           {"admissible", r.admissible}};
+  if (r.changeover) {
+    j["wrong_mode_days"] = ToJson(r.wrong_mode_days);
+    j["worst_week_wrong_mode_days"] = ToJson(r.worst_week_wrong_mode_days);
+  }
+  return j;
+}
+
+// A year's changeover, one line under the cell's table: each row's days in the wrong mode and
+// its worst week's (means over the seeds; the worst week the most of any seed).
+std::string ChangeoverLine(const CompareCell& c) {
+  std::vector<std::string> parts;
+  for (const ControllerRow& row : c.rows)
+    if (row.changeover)
+      parts.push_back(fmt::format("{} {:.1f} ({:.0f})", row.Label(), row.wrong_mode_days.mean, row.worst_week_wrong_mode_days.max));
+  if (parts.empty()) return "";
+  return fmt::format("\nDays in the wrong mode over the year (worst week): {}.\n", fmt::join(parts, ", "));
 }
 
 }  // namespace
@@ -84,6 +100,7 @@ std::string CompareToMarkdown(const CompareResult& r) {
                          learning ? fmt::format("{:.0f} / {:.0f} %", 100 * row.learnt_share.mean, 100 * row.network_share.mean)
                                   : std::string("-"));
     }
+    out += ChangeoverLine(c);
   }
   return out;
 }
