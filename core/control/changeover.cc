@@ -21,7 +21,7 @@ Status ValidateChangeoverOptions(const ChangeoverOptions& o) {
 }
 
 Changeover::Changeover(ChangeoverOptions options, double first_indoor_c, double first_outdoor_c)
-    : options_(options), cooling_(!(first_outdoor_c < first_indoor_c)) {}
+    : options_(options), cooling_(first_outdoor_c > first_indoor_c) {}  // a missing reading (NaN) heats: frost is the worse risk
 
 void Changeover::Switch() {
   cooling_ = !cooling_;

@@ -40,6 +40,7 @@ const Room kWarmIdle{true, 1.0, std::nullopt, 0, 25, 22};  // the sun took it 3 
 TEST(Changeover, StartsOnTheSideThatWorksAgainstTheWeather) {
   EXPECT_FALSE(Changeover({}, 21, 5).cooling());
   EXPECT_TRUE(Changeover({}, 21, 28).cooling()) << "a southern January";
+  EXPECT_FALSE(Changeover({}, 21, NAN).cooling()) << "no outdoor reading yet: heat";
 }
 
 // A morning's hour of heating, then an afternoon too warm with the heat pump idle: the warmth
