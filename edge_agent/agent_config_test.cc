@@ -131,7 +131,7 @@ TEST(AgentConfig, HomeValuesAreCheckedAndNamed) {
       {"[device]\nrunning_topic = \"t\"\nrated_power_w = -1\n", "device.rated_power_w = -1 is outside"},
       {"[device]\nrunning_topic = \"z/#\"\n", "device.running_topic must be a topic without wildcards"},
       {"[device]\nrunning_topic = \"t\"\nchangeover = \"weekly\"\n", "device.changeover must be \"months\" or \"auto\""},
-      {"[device]\nrunning_topic = \"t\"\nchangeover = \"auto\"\nchangeover_evidence_s = -1\n", "[device] changeover evidence_s = -1 outside"},
+      {"[device]\nrunning_topic = \"t\"\nchangeover = \"auto\"\nchangeover_evidence_s = -1\n", "[device] changeover_evidence_s = -1 outside"},
       {"[presence]\nfield = \"occupancy\"\n", "presence.topic is required"},
       {"[presence]\ntopic = \"homeassistant/person/+/state\"\n", "presence.topic must be a topic without wildcards"},
       {"[presence]\ntopic = \"p\"\nmax_age_s = -5\n", "presence.max_age_s = -5 is outside"},

@@ -288,7 +288,8 @@ void HomeLink::ObserveForChangeover(const control::Observation& measured, const 
   r.indoor_c = measured.indoor_c;
   r.occupied = occupied;
   if (std::isfinite(d.pmv)) r.pmv = d.pmv;
-  r.ran_cooling = measured.cooling;
+  // A device that says only "on" ran its current side.
+  r.ran_cooling = measured.cooling ? measured.cooling : last_running_s_ > 0 ? std::optional<bool>(was_cooling) : std::nullopt;
   r.running_s = last_running_s_;
   r.setpoint_c = d.setpoint_c;
   changeover_->Observe(r);

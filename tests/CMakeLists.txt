@@ -205,7 +205,7 @@ set_tests_properties(integration.shm_agent_kill PROPERTIES DISABLED TRUE)
 # Sweeps on a cluster: compare's runs as a Slurm job array on a single-node Slurm of this machine.
 add_test(NAME slurm.compare_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/compare_on_slurm.sh
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_slurm_compare)
-set_tests_properties(slurm.compare_equals_in_process PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(slurm.compare_equals_in_process PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 add_test(NAME integration.dashboard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/dashboard.sh
   $<TARGET_FILE:plugtherm-sim> $<TARGET_FILE:plugtherm-dash> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_dashboard 175)
 set_tests_properties(integration.dashboard PROPERTIES RUN_SERIAL TRUE)

@@ -8,16 +8,18 @@
 namespace plugtherm::control {
 
 Status ValidateChangeoverOptions(const ChangeoverOptions& o) {
-  if (Status s = CheckRanges({{"changeover comfort_pmv", o.comfort_pmv, 0.05, 3},
-                              {"changeover frost_c", o.frost_c, 0, 15},
-                              {"changeover frost_margin_c", o.frost_margin_c, 0, 10}});
+  // Named as the edge's [device] keys spell them (changeover_evidence_s).
+  if (Status s = CheckRanges({{"changeover_comfort_pmv", o.comfort_pmv, 0.05, 3},
+                              {"changeover_frost_c", o.frost_c, 0, 15},
+                              {"changeover_frost_margin_c", o.frost_margin_c, 0, 10}});
       !s.ok())
     return s;
-  return CheckRanges({{"changeover evidence_s", o.evidence_s, 0, 7 * 86400},
-                      {"changeover outweigh", o.outweigh, 0, 100},
-                      {"changeover memory_s", o.memory_s, 3600, 30 * 86400},
-                      {"changeover drift_c", o.drift_c, 0, 10},
-                      {"changeover min_dwell_s", o.min_dwell_s, 0, 7 * 86400}});
+  return CheckRanges({{"changeover_evidence_s", o.evidence_s, 0, 7 * 86400},
+                      {"changeover_outweigh", o.outweigh, 0, 100},
+                      {"changeover_memory_s", o.memory_s, 3600, 30 * 86400},
+                      {"changeover_drift_c", o.drift_c, 0, 10},
+                      {"changeover_min_dwell_s", o.min_dwell_s, 0, 7 * 86400},
+                      {"changeover_max_gap_s", o.max_gap_s, 1, 86400}});
 }
 
 Changeover::Changeover(ChangeoverOptions options, double first_indoor_c, double first_outdoor_c)
@@ -31,7 +33,7 @@ void Changeover::Switch() {
 }
 
 double Changeover::Against(const ChangeoverReading& r) const {
-  if (!r.occupied || !r.pmv || r.ran_cooling) return 0;
+  if (!r.occupied || !r.pmv || !std::isfinite(*r.pmv) || r.ran_cooling) return 0;
   const double far_pmv = cooling_ ? -*r.pmv : *r.pmv;
   // NaN set-point: no drift asked.
   const bool near_setpoint = cooling_ ? r.indoor_c > r.setpoint_c - options_.drift_c : r.indoor_c < r.setpoint_c + options_.drift_c;
@@ -47,7 +49,7 @@ void Changeover::Observe(const ChangeoverReading& r) {
   last_time_ = r.time;
   if (cooling_ && r.indoor_c < options_.frost_c + options_.frost_margin_c) return Switch();
   if (r.ran_cooling == cooling_) current_s_ += r.running_s;
-  far_s_ += Against(r) * static_cast<double>(step_s);
+  far_s_ += Against(r) * std::min(static_cast<double>(step_s), options_.max_gap_s);
   const bool dwelt = !changed_at_ || static_cast<double>(r.time - *changed_at_) >= options_.min_dwell_s;
   if (dwelt && far_s_ >= options_.evidence_s && far_s_ > options_.outweigh * current_s_) Switch();
 }

@@ -34,6 +34,9 @@ struct ChangeoverOptions {
   double memory_s = 43200;            // the time constant both decay with
   double drift_c = 1;                 // the room this far past the current side's set-point
   double min_dwell_s = 4 * 3600;      // a side is kept at least this long (the frost limit excepted)
+  // A reading after a longer gap (an outage, a clock step) counts as this long: one late
+  // reading must not turn the mode by itself.
+  double max_gap_s = 1800;
   double frost_c = kDefaultFrostProtectionC;
   double frost_margin_c = 2;          // below frost_c + this, cooling gives way to heating at once
 };

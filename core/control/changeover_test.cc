@@ -87,6 +87,23 @@ TEST(Changeover, KeepsAFreshSideForItsDwell) {
   EXPECT_EQ(c.changes(), 2);
 }
 
+// One reading after an outage counts as max_gap_s, not as the whole gap; a PMV that is not a
+// number is no evidence (and does not poison what came before).
+TEST(Changeover, ALateOrBrokenReadingDoesNotTurnItAlone) {
+  Changeover c({}, 21, 10);
+  Hold(c, 0, kStep, kWarmIdle);
+  Room heating_long = kHeating;
+  heating_long.running_s = 1200;  // the evidence for heating outweighs one capped gap
+  Hold(c, kStep, 2 * kStep, heating_long);
+  Room nan_pmv = kWarmIdle;
+  nan_pmv.pmv = NAN;
+  Hold(c, 2 * kStep, 3 * kStep, nan_pmv);
+  Hold(c, 10 * kHour, 10 * kHour + kStep, kWarmIdle);  // ten hours late
+  EXPECT_FALSE(c.cooling());
+  Hold(c, 10 * kHour + kStep, 14 * kHour, kWarmIdle);
+  EXPECT_TRUE(c.cooling()) << "the evidence still counts";
+}
+
 TEST(Changeover, HeatsAtOnceNearTheFrostLimit) {
   Changeover c({}, 21, 28);
   ASSERT_TRUE(c.cooling());
@@ -99,7 +116,7 @@ TEST(Changeover, RefusesOptionsByName) {
   EXPECT_TRUE(ValidateChangeoverOptions({}).ok());
   ChangeoverOptions o;
   o.memory_s = 60;
-  EXPECT_NE(ValidateChangeoverOptions(o).message().find("memory_s"), std::string::npos);
+  EXPECT_NE(ValidateChangeoverOptions(o).message().find("changeover_memory_s"), std::string::npos);
   o = {};
   o.comfort_pmv = NAN;
   EXPECT_NE(ValidateChangeoverOptions(o).message().find("comfort_pmv"), std::string::npos);

@@ -45,4 +45,8 @@ inline const CLI::Validator kControllerName(
     },
     "CONTROLLER", "learning controller");
 
+// A value that may not be empty (a folder, a name): "" would silently mean "none".
+inline const CLI::Validator kNonEmpty([](std::string& text) -> std::string { return text.empty() ? "'' is empty" : std::string(); },
+                                      "TEXT", "non-empty");
+
 }  // namespace plugtherm::cli

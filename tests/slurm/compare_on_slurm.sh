@@ -6,6 +6,8 @@
 #   compare_on_slurm.sh SIM DATA WORK
 set -euo pipefail
 SIM=$1 DATA=$2 WORK=$3
+# Slurm's daemons run as root here (scripts/setup.sh installs them; CI is root).
+[ "$(id -u)" = 0 ] || { echo "skipped: a single-node Slurm needs root"; exit 77; }
 source "$(dirname "$0")/single_node.sh"
 rm -rf "$WORK" && mkdir -p "$WORK"
 slurm_start "$WORK/cluster"

@@ -1,12 +1,15 @@
 # Sourced by the slurm.* tests: a single-node Slurm cluster of this machine, in a folder of its
-# own (munged, slurmctld and slurmd as root on free loopback ports), stopped when the test exits.
+# own (munged, slurmctld and slurmd as root on free loopback ports), stopped when the test exits
+# or is killed, its jobs cancelled first.
 #   slurm_start DIR     starts it and exports SLURM_CONF; waits until the node takes jobs
 #   slurm_stop          stops it (also on exit)
 
+# A port nobody listens on, below the kernel's ephemeral range (32768..) and not $1.
 slurm_free_port() {
   local p
   for _ in $(seq 1 50); do
-    p=$((20000 + RANDOM % 30000))
+    p=$((20000 + RANDOM % 12000))
+    [ "$p" = "${1:-}" ] && continue
     ss -Hltn "sport = :$p" | grep -q . || { echo "$p"; return 0; }
   done
   return 1
@@ -14,6 +17,7 @@ slurm_free_port() {
 
 slurm_stop() {
   local pid
+  [ -n "${SLURM_CONF:-}" ] && [ -s "$SLURM_DIR"/slurmctld.pid ] && scancel --name=plugtherm-sweep 2>/dev/null
   for f in "$SLURM_DIR"/slurmd.pid "$SLURM_DIR"/slurmctld.pid "$SLURM_DIR"/munge/munged.pid; do
     [ -s "$f" ] || continue
     pid=$(cat "$f")
@@ -30,15 +34,17 @@ slurm_start() {
   for tool in munged slurmctld slurmd sbatch sinfo; do
     command -v "$tool" > /dev/null || { echo "slurm: $tool is missing (scripts/setup.sh installs slurm-wlm and munge)"; return 1; }
   done
+  slurm_stop  # daemons a killed run left behind
   rm -rf "$SLURM_DIR" && mkdir -p "$SLURM_DIR"/munge "$SLURM_DIR"/state "$SLURM_DIR"/spool
   chmod 700 "$SLURM_DIR"/munge
   trap slurm_stop EXIT
+  trap 'slurm_stop; exit 143' INT TERM
   head -c 1024 /dev/urandom > "$SLURM_DIR"/munge/munge.key
   chmod 400 "$SLURM_DIR"/munge/munge.key
   munged --force --socket="$SLURM_DIR"/munge/munge.socket --key-file="$SLURM_DIR"/munge/munge.key \
     --pid-file="$SLURM_DIR"/munge/munged.pid --log-file="$SLURM_DIR"/munge/munged.log --seed-file="$SLURM_DIR"/munge/munge.seed
   host=$(hostname -s)
-  ctld_port=$(slurm_free_port) && slurmd_port=$(slurm_free_port)
+  ctld_port=$(slurm_free_port) && slurmd_port=$(slurm_free_port "$ctld_port")
   cat > "$SLURM_DIR"/slurm.conf << CONF
 ClusterName=plugtherm
 SlurmctldHost=$host(127.0.0.1)

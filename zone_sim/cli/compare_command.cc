@@ -114,7 +114,8 @@ void RegisterCompareCommand(CLI::App& app) {
                   "every controller may run the heat pump this many hours before occupancy (key precondition_hours)");
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));
   CLI::Option* slurm = cmd->add_option("--slurm", args->slurm.dir,
-                                       "hand the runs to Slurm as one job array (sbatch), sharing this folder; the same report");
+                                       "hand the runs to Slurm as one job array (sbatch), sharing this folder; the same report")
+                        ->check(plugtherm::cli::kNonEmpty);
   cmd->add_option("--slurm-partition", args->slurm.partition, "the partition to submit to (default: the cluster's)")->needs(slurm);
   // The array's task: the same command line and its number (set by the job's script).
   cmd->add_option("--slurm-task", args->slurm.task, "")->needs(slurm)->check(CLI::Range(0, 1000000))->group("");

@@ -65,7 +65,9 @@ Status WriteScript(const SlurmOptions& o, const std::string& path) {
       << "\"$SLURM_ARRAY_TASK_ID\"\n";
   out.close();
   if (!out) return Status::IoError(fmt::format("cannot write {}", path));
-  std::filesystem::permissions(path, std::filesystem::perms::owner_all, std::filesystem::perm_options::add);
+  std::error_code ec;
+  std::filesystem::permissions(path, std::filesystem::perms::owner_all, std::filesystem::perm_options::add, ec);
+  if (ec) return Status::IoError(fmt::format("cannot make {} executable: {}", path, ec.message()));
   return Status::Ok();
 }
 
@@ -76,7 +78,8 @@ Result<nlohmann::json> ReadResult(const std::string& dir, size_t task, const std
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("result"))
     return Status::Corruption(fmt::format("{}: not a task's result", ResultPath(dir, task)));
-  const std::string got_job = j.value("slurm_array_job_id", ""), got_task = j.value("slurm_array_task_id", "");
+  const auto text = [&j](const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string(); };
+  const std::string got_job = text("slurm_array_job_id"), got_task = text("slurm_array_task_id");
   if (got_job != job_id || got_task != std::to_string(task))
     return Status::Corruption(fmt::format("{}: written by job '{}' task '{}', not by task {} of job {}", ResultPath(dir, task), got_job,
                                           got_task, task, job_id));
@@ -122,7 +125,10 @@ Result<std::vector<nlohmann::json>> RunArray(const SlurmOptions& o, size_t count
   std::filesystem::create_directories(o.dir, ec);
   if (ec) return Status::IoError(fmt::format("slurm: cannot make {}: {}", o.dir, ec.message()));
   const std::string dir = std::filesystem::absolute(o.dir).string();
-  for (size_t i = 0; i < count; ++i) std::filesystem::remove(ResultPath(dir, i), ec);  // never an old sweep's
+  for (size_t i = 0; i < count; ++i) {  // never an old sweep's
+    std::filesystem::remove(ResultPath(dir, i), ec);
+    if (ec) return Status::IoError(fmt::format("slurm: cannot remove {}: {}", ResultPath(dir, i), ec.message()));
+  }
   const std::string script = dir + "/task.sh";
   if (Status s = WriteScript(o, script); !s.ok()) return s;
   std::vector<std::string> argv = {o.sbatch, "--wait", "--parsable", fmt::format("--array=0-{}", count - 1),

@@ -77,7 +77,9 @@ struct Kpis {
   // frost limit (control::kDefaultFrostProtectionC), its energy counted.
   double min_indoor_unoccupied_c = NAN;
   // A year with a seasonal heat pump (zone_sim/experiment/mode_check.h): the changeover's mode
-  // switches, the days it worked the wrong way, and the most such days in one week.
+  // switches (the warm-up week's too), the days it worked the wrong way, and the most such days
+  // in one week. In a run's total the first two are summed over the zones (zone-days) and the
+  // third is the worst zone's; every zone is judged against the need of zone 0's people.
   bool changeover = false;  // false: the season set the mode, and the three are not reported
   int64_t mode_changes = 0;
   int64_t wrong_mode_days = 0;
