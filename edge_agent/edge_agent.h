@@ -21,6 +21,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -90,6 +91,9 @@ class EdgeAgent {
   void InstallModel(learning::QModel model, uint64_t version, int64_t trained_up_to_seq);
   void DrainWatermarks();
   // The transitions after `seq` held in memory: the step being decided may not be committed.
+  // A trainer catching up publishes a watermark for each batch it stores, so within
+  // kResendPatience of a resend only what lies beyond it goes again: answering every watermark
+  // with the whole tail resent a gap quadratically (64 zones on a LAN: a storm that stalled the run).
   void ResendAfter(int64_t contiguous_seq);
   void PublishStatus(const msg::ZoneState& state, const control::Decision& d);
   void PublishTransition(const control::Transition& t);
@@ -122,6 +126,8 @@ class EdgeAgent {
   bool trainer_reachable_ = false;
   bool book_failing_ = false;  // the last book write failed (a full disk): say when it works again
   std::vector<control::Transition> unwritten_;  // recorded while the book refused writes
+  int64_t resent_through_ = 0;                   // the last transition resent, and when
+  std::chrono::steady_clock::time_point resent_at_;
   int64_t last_state_wall_s_ = 0;
   int64_t last_hold_wall_s_ = 0;
   msg::ZoneState last_state_;

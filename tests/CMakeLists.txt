@@ -58,6 +58,9 @@ add_executable(plugtherm-sim-tests
 target_link_libraries(plugtherm-sim-tests PRIVATE plugtherm_sim GTest::gtest_main)
 target_compile_definitions(plugtherm-sim-tests PRIVATE PLUGTHERM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/zone_sim/data")
 gtest_discover_tests(plugtherm-sim-tests DISCOVERY_TIMEOUT 60)
+add_executable(plugtherm-trainer-tests ../trainer_service/zone_assignment_test.cc)
+target_link_libraries(plugtherm-trainer-tests PRIVATE plugtherm_trainer GTest::gtest_main)
+gtest_discover_tests(plugtherm-trainer-tests DISCOVERY_TIMEOUT 60)
 add_executable(plugtherm-sim-distributed-tests ../zone_sim/distributed/child_process_test.cc
   ../zone_sim/distributed/agent_controller_keys_test.cc)
 target_link_libraries(plugtherm-sim-distributed-tests PRIVATE plugtherm_sim_distributed GTest::gtest_main)
@@ -119,6 +122,11 @@ add_test(NAME integration.lockstep_paper COMMAND ${CMAKE_COMMAND}
 add_test(NAME integration.lockstep_both_ways COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=179 -DDAYS=3 -DBUILDING=bestest900 -DSEASON=winter -DTRADEOFF=1
   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_both_ways -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
+# Three trainers split eight zones by the stated rule (trainer_service/zone_assignment.h): each
+# serves, no zone from two, and the result is the one trainer's and the in-process run's.
+add_test(NAME integration.lockstep_trainers COMMAND ${CMAKE_COMMAND}
+  -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=151 -DDAYS=3 -DZONES=8 -DTRAINERS=3
+  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/it_trainers -P ${CMAKE_CURRENT_SOURCE_DIR}/integration/lockstep_equality.cmake)
 # With DDS-Security: encryption and access control change no result (DDS domain 206).
 add_test(NAME integration.lockstep_security COMMAND ${CMAKE_COMMAND}
   -DSIM=$<TARGET_FILE:plugtherm-sim> -DDATA=${SIM_DATA} -DDOMAIN=206 -DDAYS=2 -DMAKE_PKI=${PROJECT_SOURCE_DIR}/deploy/security/make-pki.sh
@@ -187,7 +195,7 @@ target_compile_definitions(plugtherm-home-tests PRIVATE PLUGTHERM_EDGE_BIN="$<TA
   PLUGTHERM_DASH_BIN="$<TARGET_FILE:plugtherm-dash>")
 add_dependencies(plugtherm-home-tests plugtherm-edge plugtherm-sim plugtherm-trainer plugtherm-dash)
 gtest_discover_tests(plugtherm-home-tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
-set_tests_properties(integration.lockstep_equality integration.lockstep_network integration.lockstep_paper integration.lockstep_security integration.lockstep_both_ways integration.trainer_kill integration.agent_kill
+set_tests_properties(integration.lockstep_equality integration.lockstep_trainers integration.lockstep_network integration.lockstep_paper integration.lockstep_security integration.lockstep_both_ways integration.trainer_kill integration.agent_kill
   PROPERTIES RUN_SERIAL TRUE)
 # zone0's agent killed three times: each time the restarted agent answers before the simulator
 # gives the step up (its set-point timeout). Over shared memory only (shm_only.xml) it does not
@@ -253,6 +261,11 @@ foreach(lan_case "lan 208" "discovery_client 211")
   set_tests_properties(lan.${lan_profile}.partition-beyond-lease PROPERTIES RUN_SERIAL TRUE TIMEOUT 240
     SKIP_RETURN_CODE 77 ENVIRONMENT "LAN_DAYS=16;LAN_CUT_MIN_S=25")
 endforeach()
+# Three trainers for 64 zones, one killed and off the LAN for a simulated day: its zones move to
+# the survivors and back, and no transition is lost (tests/lan/trainers_lan.sh).
+add_test(NAME lan.trainers.takeover COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lan/trainers_lan.sh $<TARGET_FILE:plugtherm-sim>
+  ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_lan_trainers 150)
+set_tests_properties(lan.trainers.takeover PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77)
 # A slow and lossy link: every host's way out held (netns_lan.sh says how much for each fault) by
 # plugtherm-delay-queue on NFQUEUE, which needs libnetfilter-queue; without it tc netem, where the
 # kernel has sch_netem, or skipped.

@@ -1,4 +1,4 @@
-add_library(plugtherm_trainer STATIC trainer_service.cc)
+add_library(plugtherm_trainer STATIC trainer_service.cc zone_assignment.cc)
 target_include_directories(plugtherm_trainer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(plugtherm_trainer PUBLIC plugtherm_dds Threads::Threads)
 

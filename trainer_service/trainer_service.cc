@@ -1,5 +1,6 @@
 #include "trainer_service/trainer_service.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <unistd.h>
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "core/storage/state_dir.h"
 #include "core/learning/q_model_codec.h"
 #include "core/util/console.h"
+#include "trainer_service/zone_assignment.h"
 
 namespace plugtherm::trainer {
 namespace {
@@ -22,6 +24,8 @@ TrainerService::TrainerService(TrainerConfig config)
 
 Result<std::unique_ptr<TrainerService>> TrainerService::Create(const TrainerConfig& config) {
   if (config.workers < 1 || config.workers > 64) return Status::InvalidArgument("trainer: workers outside 1..64");
+  if (Status s = ValidateTrainerId(config.id); !s.ok()) return Status::InvalidArgument("trainer: --id: " + s.message());
+  if (config.settle_ms < 0 || config.settle_ms > 60000) return Status::InvalidArgument("trainer: settle_ms outside 0..60000");
   if (Status s = control::ValidateControllerConfig(config.controller); !s.ok()) return Status::InvalidArgument("trainer: " + s.message());
   if (!config.link.empty())
     if (auto link = dds::LinkTimingNamed(config.link, "trainer: --link"); !link.ok()) return link.status();
@@ -46,7 +50,8 @@ Status TrainerService::Start() {
   registry_ = std::move(stores->registry);
   faults_ = FaultPoints::FromEnvironment("PLUGTHERM_TRAINER_FAULTS", "trainer", config_.state_dir);
   if (!faults_.empty()) book_->SetBeforeCommitHook([this](int64_t seq) { faults_.At("book", seq); });
-  auto node = dds::Node::Create({config_.domain_id, "plugtherm-trainer", config_.profile_file, config_.security_dir, dds::kTrainerIdentity,
+  started_ = std::chrono::steady_clock::now();
+  auto node = dds::Node::Create({config_.domain_id, kTrainerPeerPrefix + config_.id, config_.profile_file, config_.security_dir, dds::kTrainerIdentity,
                                  {}, {}, 0, config_.link});
   if (!node.ok()) return node.status();
   node_ = std::move(node).value();
@@ -63,18 +68,19 @@ Status TrainerService::Start() {
   models_ = *md;
   watermarks_ = *wm;
 
-  // Restart: tell every known zone what the book holds. Its last model is not republished: each
-  // agent resumes its own from its registry, and an answer it did not ask for now would change
-  // what it decides (models reach an agent only as the answer to its request).
+  // Restart: once settled, FollowPeers tells every zone it serves what the book holds. Its last
+  // model is not republished: each agent resumes its own from its registry, and an answer it did
+  // not ask for now would change what it decides (models reach an agent only as the answer to its
+  // request).
   auto zones = book_->Zones();
   if (!zones.ok()) return zones.status();
   for (const std::string& z : *zones) {
     auto c = book_->ContiguousSeq(z);
     if (!c.ok()) return c.status();
     contiguous_[z] = *c;
-    PublishWatermark(z);
   }
   if (!zones->empty()) Log(fmt::format("resumed with {} zones in the book", zones->size()));
+  FollowPeers();
   Log(fmt::format("serving learning configuration digest {:016x}", digest_));
   for (int i = 0; i < config_.workers; ++i) workers_.emplace_back([this] { Worker(); });
   return Status::Ok();
@@ -85,6 +91,41 @@ void TrainerService::PublishWatermark(const std::string& zone) {
   w.zone_id(zone);
   w.contiguous_seq(contiguous_[zone]);
   if (Status s = watermarks_->Write(w); !s.ok()) Log("watermark not sent: " + s.message());
+}
+
+bool TrainerService::Serves(const std::string& zone) const {
+  return !group_.empty() && OwnerOf(zone, group_) == config_.id;
+}
+
+void TrainerService::FollowPeers() {
+  std::vector<std::string> group;
+  if (std::chrono::steady_clock::now() - started_ >= std::chrono::milliseconds(config_.settle_ms)) {
+    group.push_back(config_.id);
+    const std::string prefix = kTrainerPeerPrefix;
+    for (const std::string& name : node_->PeerNames(prefix)) {
+      const std::string id = name.substr(prefix.size());
+      if (id == config_.id) Log(fmt::format("another trainer is also named {}: both serve the same zones", id));
+      else group.push_back(id);
+    }
+    std::sort(group.begin(), group.end());
+  }
+  if (group == group_) return;
+  const std::vector<std::string> before = std::move(group_);
+  group_ = std::move(group);
+  auto served = [this](const std::string& zone, const std::vector<std::string>& g) {
+    return !g.empty() && OwnerOf(zone, g) == config_.id;
+  };
+  int serving = 0;
+  for (const auto& [zone, seq] : contiguous_) {
+    const bool now = served(zone, group_);
+    serving += now;
+    // Taken over (or served since the restart): the agent resends what this book lacks.
+    if (now && !served(zone, before)) PublishWatermark(zone);
+  }
+  for (auto it = waiting_.begin(); it != waiting_.end();) it = Serves(it->first) ? std::next(it) : waiting_.erase(it);
+  std::string ids;
+  for (const std::string& id : group_) ids += " " + id;
+  Log(fmt::format("trainers{}: this one serves {} of the {} zones it knows", ids, serving, contiguous_.size()));
 }
 
 void TrainerService::StoreTransitions() {
@@ -115,7 +156,7 @@ void TrainerService::StoreTransitions() {
     if (c.ok()) contiguous_[zone] = *c;
     // A gap: say so at once, so the agent resends what is missing.
     auto max = book_->MaxSeq(zone);
-    if (contiguous_[zone] != before || (max.ok() && *max > contiguous_[zone])) PublishWatermark(zone);
+    if (Serves(zone) && (contiguous_[zone] != before || (max.ok() && *max > contiguous_[zone]))) PublishWatermark(zone);
   }
 }
 
@@ -127,6 +168,8 @@ void TrainerService::CollectRequests() {
       Log("refused " + s.message());
       continue;
     }
+    // Another trainer's zone is its to answer; while settling, every request waits.
+    if (!group_.empty() && !Serves(r.zone_id())) continue;
     if (!Refuse(r)) waiting_[r.zone_id()] = r;
   }
 }
@@ -151,7 +194,7 @@ bool TrainerService::Refuse(const msg::TrainRequest& r) {
 void TrainerService::DispatchReady() {
   for (auto it = waiting_.begin(); it != waiting_.end();) {
     const msg::TrainRequest& r = it->second;
-    if (contiguous_[r.zone_id()] < r.up_to_seq()) {
+    if (group_.empty() || contiguous_[r.zone_id()] < r.up_to_seq()) {
       ++it;
       continue;
     }
@@ -230,11 +273,12 @@ void TrainerService::Run(const std::atomic<bool>& stop) {
       return;
     }
     transitions_->Wait(std::chrono::milliseconds(20));
+    FollowPeers();
     StoreTransitions();
     CollectRequests();
     DispatchReady();
     // Requests still short of data: remind their agents what the book holds.
-    if (!waiting_.empty() && std::chrono::steady_clock::now() - last_nudge > std::chrono::milliseconds(200)) {
+    if (!group_.empty() && !waiting_.empty() && std::chrono::steady_clock::now() - last_nudge > std::chrono::milliseconds(200)) {
       for (const auto& [zone, r] : waiting_) PublishWatermark(zone);
       last_nudge = std::chrono::steady_clock::now();
     }

@@ -4,9 +4,18 @@
 // workers, one zone at a time per worker, so a slow zone does not hold up the others; a
 // request waits until the book holds every transition it names. Restart-safe: the book and the
 // model registry are files, and at start it republishes every zone's watermark.
+//
+// A building may run several trainers (--id each). They find each other by DDS discovery
+// (Node::PeerNames) and split the zones by one stated rule (zone_assignment.h): a trainer
+// answers the requests of, and publishes the watermarks of, the zones it serves only. Each stores
+// every transition it hears, so when a trainer dies (its discovery lease ends) the survivors that
+// take its zones over already hold their books, and the watermark a new owner publishes makes
+// each agent resend whatever it lacks: no transition is lost. Requests of a dead trainer's zones
+// sent before the survivors notice go unanswered and their agents train locally.
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <map>
@@ -33,6 +42,12 @@ struct TrainerConfig {
   std::string security_dir;  // DDS-Security folder (identity "trainer"); empty: off
   std::string state_dir = ".";
   int workers = 2;
+  // This trainer's name among the building's trainers (ValidateTrainerId); its participant is
+  // kTrainerPeerPrefix + id.
+  std::string id = "trainer";
+  // How long after start it listens for the other trainers before it serves any zone, so that
+  // trainers started together do not both answer a zone's first request. Requests wait meanwhile.
+  int settle_ms = 1000;
   bool exit_with_parent = false;  // stop when the process that started us is gone (co-simulation)
   // The agents' learning settings (variant, network, NFQ; --controller and --controller-config,
   // the edge's loader). Requests whose LearningConfigDigest differs are refused.
@@ -55,6 +70,9 @@ class TrainerService {
   bool Refuse(const msg::TrainRequest& request);
   void DispatchReady();
   void PublishWatermark(const std::string& zone);
+  // Follows the live trainers; when the set (or settling) changes, takes up the zones it now serves.
+  void FollowPeers();
+  bool Serves(const std::string& zone) const;
   void Worker();
   void Train(const msg::TrainRequest& request, storage::TransitionsBook& book);
 
@@ -73,6 +91,8 @@ class TrainerService {
   bool book_failing_ = false;                      // the last batch was refused (a full disk)
   std::map<std::string, msg::TrainRequest> waiting_;  // latest request per zone not yet runnable
   int64_t refused_samples_ = 0;  // samples that broke their rule as received (dds::CheckReceived)
+  std::vector<std::string> group_;  // live trainers' ids, sorted, this one's included; empty while settling
+  std::chrono::steady_clock::time_point started_;
 
   std::mutex queue_mutex_;
   std::condition_variable queue_cv_;

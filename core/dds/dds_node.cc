@@ -78,6 +78,32 @@ class WriterWatch final : public fdds::DataReaderListener {
   std::set<std::string> late_;
 };
 
+// The participant's listener, always on: the writers' scopes (used with security on only) and
+// the other participants' names, by GUID, from discovery (Node::PeerNames). Fast DDS reports a
+// peer removed when it leaves and dropped when its discovery lease ends without a word.
+class ParticipantEvents final : public WriterScopes {
+ public:
+  void on_participant_discovery(fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using S = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+    std::lock_guard<std::mutex> lock(mu_);
+    if (info.status == S::REMOVED_PARTICIPANT || info.status == S::DROPPED_PARTICIPANT)
+      names_.erase(info.info.m_guid);
+    else
+      names_[info.info.m_guid] = info.info.m_participantName.to_string();
+  }
+  std::vector<std::string> Names(const std::string& prefix) const {
+    std::set<std::string> found;
+    std::lock_guard<std::mutex> lock(mu_);
+    for (const auto& [guid, name] : names_)
+      if (name.compare(0, prefix.size(), prefix) == 0) found.insert(name);
+    return {found.begin(), found.end()};
+  }
+
+ private:
+  mutable std::mutex mu_;
+  std::map<eprosima::fastrtps::rtps::GUID_t, std::string> names_;
+};
+
 struct ReaderEntity {
   fdds::DataReader* reader;
   const WriterScopes* scopes;  // null with security off
@@ -189,8 +215,10 @@ struct Node::Impl {
   std::vector<std::unique_ptr<detail::ReaderEntity>> readers;
   LinkTiming timing = kLoopbackTiming;
   int64_t command_deadline_ms = 0;
-  // Security on only: the participant's listener (~Impl deletes the participant first).
-  std::unique_ptr<WriterScopes> scopes;
+  // The participant's listener (~Impl deletes the participant first); readers consult its
+  // writer scopes with security on only.
+  std::unique_ptr<detail::ParticipantEvents> events;
+  bool secure = false;
 
   ~Impl();
   Result<fdds::Topic*> TopicFor(const std::string& name, fdds::TopicDataType* type);
@@ -230,10 +258,11 @@ Result<std::unique_ptr<Node>> Node::Create(const NodeOptions& options) {
   if (!options.security_dir.empty()) {
     Status s = ApplySecurity(options.security_dir, options.identity, options.write_partitions, options.read_partitions, qos, publisher_qos, subscriber_qos);
     if (!s.ok()) return s;
-    impl->scopes = std::make_unique<WriterScopes>();
+    impl->secure = true;
   }
+  impl->events = std::make_unique<detail::ParticipantEvents>();
   impl->participant = fdds::DomainParticipantFactory::get_instance()->create_participant(
-      static_cast<fdds::DomainId_t>(options.domain_id), qos, impl->scopes.get(), fdds::StatusMask::none());
+      static_cast<fdds::DomainId_t>(options.domain_id), qos, impl->events.get(), fdds::StatusMask::none());
   if (impl->participant == nullptr)
     return Status::Internal(fmt::format("dds: cannot create a participant on domain {}", options.domain_id));
   impl->publisher = impl->participant->create_publisher(publisher_qos);
@@ -304,9 +333,11 @@ Result<detail::ReaderEntity*> Node::Impl::NewReader(const std::string& topic, fd
                                       : fdds::StatusMask::none();
   fdds::DataReader* r = subscriber->create_datareader(description, ReaderQos(preset, watch, command_deadline_ms), listener.get(), mask);
   if (r == nullptr) return Status::Internal("dds: cannot create a reader on " + description->get_name());
-  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r, scopes.get(), std::move(listener)}));
+  readers.push_back(std::make_unique<detail::ReaderEntity>(detail::ReaderEntity{r, secure ? events.get() : nullptr, std::move(listener)}));
   return readers.back().get();
 }
+
+std::vector<std::string> Node::PeerNames(const std::string& prefix) const { return impl_->events->Names(prefix); }
 
 template <typename T>
 Result<Writer<T>> Node::MakeWriter() {

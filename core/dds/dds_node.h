@@ -116,6 +116,11 @@ class Node {
   template <typename T>
   Result<Reader<T>> MakeWatchReader();
 
+  // The names (NodeOptions::name) of the other participants on the domain that begin with
+  // `prefix`, sorted, each once: those discovered and not gone, i.e. neither left nor silent for
+  // their discovery lease (LinkTiming). How trainers find each other (trainer_service/zone_assignment.h).
+  std::vector<std::string> PeerNames(const std::string& prefix) const;
+
  private:
   struct Impl;
   explicit Node(std::unique_ptr<Impl> impl);

@@ -4,6 +4,7 @@
 #include "core/dds/dds_node.h"
 
 #include <algorithm>
+#include <memory>
 #include <gtest/gtest.h>
 #include <thread>
 
@@ -121,6 +122,22 @@ TEST(Node, AWatchReaderHearsEveryLink) {
   NodeOptions bad = WithDeadline("node-test", 0);
   bad.link = "wlan";
   EXPECT_EQ(Node::Create(bad).status().message(), "dds: link 'wlan' is not a link (one of: loopback, lan, wifi)");
+}
+
+// How trainers find each other: by the names of the participants discovery reports alive.
+TEST(Node, PeersAreNamedUntilTheyLeave) {
+  auto a = Node::Create({kDomain, "node-test-peer/a", ""});
+  auto b = std::make_unique<Result<std::unique_ptr<Node>>>(Node::Create({kDomain, "node-test-peer/b", ""}));
+  auto other = Node::Create({kDomain, "node-test-other", ""});
+  ASSERT_TRUE(a.ok() && b->ok() && other.ok());
+  auto peers = [&] { return (*a)->PeerNames("node-test-peer/"); };
+  const std::vector<std::string> just_b{"node-test-peer/b"};
+  for (int i = 0; i < 200 && peers() != just_b; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  EXPECT_EQ(peers(), just_b);
+  EXPECT_EQ((*a)->PeerNames("node-test-other"), std::vector<std::string>{"node-test-other"});
+  b.reset();  // b leaves: its participant says so as it goes
+  for (int i = 0; i < 200 && !peers().empty(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  EXPECT_TRUE(peers().empty());
 }
 
 TEST(Node, BadDomainsAndZonesAreRefusedByName) {

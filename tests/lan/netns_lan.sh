@@ -44,6 +44,7 @@
 set -euo pipefail
 SIM=$1 DATA=$2 OUT=$3 DOMAIN=$4 PROFILE=$5 FAULT=$6
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
+. "$SRC/tests/lan/lan_hosts.sh"
 DAYS=${LAN_DAYS:-6} FLAP_DOWN=${FLAP_DOWN:-12} FLAP_PERIOD=${FLAP_PERIOD:-30} LOSS=${LAN_LOSS_PCT:-30}
 CUT_MIN_S=${LAN_CUT_MIN_S:-0}
 case $FAULT in
@@ -96,27 +97,13 @@ teardown() {
   [ -n "$sim_pid" ] && kill "$sim_pid" 2> /dev/null && wait "$sim_pid" 2> /dev/null || true
   [ -n "$server_pid" ] && kill "$server_pid" 2> /dev/null && wait "$server_pid" 2> /dev/null || true
   # Whatever still runs inside a namespace (the discovery server, a stray child) goes with it.
-  for h in "${HOSTS[@]}" lan; do
-    ip netns pids "$P$h" 2> /dev/null | xargs -r kill -9 2> /dev/null || true
-    ip netns del "$P$h" 2> /dev/null || true
-  done
+  lan_hosts_down "$P" "${HOSTS[@]}"
 }
 trap teardown EXIT
 trap 'exit 143' TERM INT  # so that a run stopped by hand also leaves no namespace behind
 
 rm -rf "$OUT" && mkdir -p "$OUT/profiles"
-ip netns add "${P}lan"
-ip -n "${P}lan" link add br0 type bridge mcast_snooping 0
-ip -n "${P}lan" link set br0 up
-for h in "${HOSTS[@]}"; do
-  ip netns add "$P$h"
-  ip -n "$P$h" link set lo up
-  ip -n "${P}lan" link add "p-$h" type veth peer name eth0 netns "$P$h"
-  ip -n "${P}lan" link set "p-$h" master br0 up
-  ip -n "$P$h" addr add "${ADDR[$h]}/24" dev eth0
-  ip -n "$P$h" link set eth0 up
-  ip -n "$P$h" route add 224.0.0.0/4 dev eth0  # the RTPS multicast discovery group
-done
+lan_hosts_up "$P" "${HOSTS[@]}"
 
 # Each host's profile, as a user makes it from the shipped file (deploy/dds says what to replace).
 for h in "${HOSTS[@]}"; do

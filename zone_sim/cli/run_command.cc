@@ -38,6 +38,7 @@ struct RunArgs {
   int domain = -1;
   bool resume = false;
   std::string child_prefix;
+  int trainers = 1;
   std::string security;
   std::optional<double> occupant_preference;
   std::optional<int> precondition_hours;
@@ -112,6 +113,9 @@ int RunRunCommand(const RunArgs& a) {
   cosim.run_manifest = RunManifest(a);
   cosim.resume = a.resume;
   cosim.child_prefix = a.child_prefix;
+  cosim.trainers = a.trainers;
+  if (a.trainers != 1 && !a.distributed && a.mqtt.empty())
+    return Fail(Status::InvalidArgument("run: --trainers splits the zones of a --distributed run"));
   cosim.security_dir = a.security;
   if (!a.security.empty() && !a.distributed)
     return Fail(Status::InvalidArgument("run: --security secures the DDS of a --distributed run"));
@@ -176,6 +180,10 @@ void RegisterRunCommand(CLI::App& app) {
                   "distributed: words before each child's command, {child} = trainer or the zone id "
                   "(e.g. 'ip netns exec lan-{child}'; tests/lan/netns_lan.sh)")
       ->envname("PLUGTHERM_CHILD_PREFIX");
+  cmd->add_option("--trainers", args->trainers,
+                  "distributed: trainers that split the zones between them (children trainer0, trainer1, ...; "
+                  "the result is the same with any number)")
+      ->check(CLI::Range(1, distributed::kMaxCosimTrainers));
   cmd->add_option("--security", args->security,
                   "distributed: DDS-Security folder of deploy/security/make-pki.sh (identities sim, trainer, edge-<zone>)");
   cmd->final_callback([args] { throw CLI::RuntimeError(RunRunCommand(*args)); });

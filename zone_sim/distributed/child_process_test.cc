@@ -2,6 +2,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
 #include <gtest/gtest.h>
 #include <thread>
 #include <unistd.h>
@@ -23,6 +26,21 @@ Status SuperviseFor(ChildProcess& child, std::chrono::milliseconds limit) {
 
 std::string LogPath(const char* name) {
   return (std::filesystem::temp_directory_path() / (std::string("plugtherm_child_") + name + std::to_string(getpid()) + ".log")).string();
+}
+
+TEST(ChildProcess, InheritsNoDescriptorButItsOutput) {
+  const std::string log = LogPath("fds");
+  const int held = dup(STDOUT_FILENO);  // as a socket without close-on-exec would be
+  ASSERT_GE(held, 3);
+  ChildProcess child("lister", {"/bin/sh", "-c", "ls /proc/$$/fd"}, log, {1, 0.01, 0.05, 10});
+  ASSERT_TRUE(child.Start().ok());
+  while (child.CheckAlive(false)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  close(held);
+  std::ifstream in(log);
+  std::vector<std::string> fds;
+  for (std::string fd; in >> fd;) fds.push_back(fd);
+  EXPECT_EQ(fds, (std::vector<std::string>{"0", "1", "2"})) << "open in the child: " << ::testing::PrintToString(fds);
+  std::filesystem::remove(log);
 }
 
 TEST(ChildProcess, SameQuickFailureIsGivenUpWithItsReason) {

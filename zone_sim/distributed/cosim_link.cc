@@ -95,14 +95,8 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
     for (const AgentLaunch& a : agents) (void)link->mqtt_->Subscribe(dds::MqttSetpointTopic(a.zone_id));
   }
 
+  if (Status s = link->StartTrainers(agents); !s.ok()) return s;
   const std::string domain = std::to_string(o.domain_id);
-  std::vector<std::string> trainer_args{o.bin_dir + "/plugtherm-trainer", "--domain", domain, "--state-dir",
-                                        o.state_dir + "/trainer", "--exit-with-parent"};
-  if (!o.security_dir.empty()) trainer_args.insert(trainer_args.end(), {"--security", o.security_dir});
-  if (!o.controller_config_file.empty()) trainer_args.insert(trainer_args.end(), {"--controller-config", o.controller_config_file});
-  if (!agents.empty()) trainer_args.insert(trainer_args.end(), {"--controller", control::ToString(agents.front().config.variant)});
-  link->trainer_ = link->MakeChild("trainer", "plugtherm-trainer", trainer_args);
-  if (Status s = link->trainer_->Start(); !s.ok()) return s;
   for (const AgentLaunch& a : agents) {
     if (Status s = AwaitStateDirFree(o.state_dir + "/" + a.zone_id, std::chrono::seconds(30)); !s.ok()) return s;
     std::vector<std::string> agent_args{o.bin_dir + "/plugtherm-edge", "--zone", a.zone_id, "--domain", domain, "--state-dir",
@@ -122,15 +116,35 @@ Result<std::unique_ptr<CosimLink>> CosimLink::Start(const CosimOptions& options,
   }
   // Every agent reads ZoneState and writes Setpoint and AgentStatus once it is up.
   const int n = static_cast<int>(agents.size());
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  // Discovery grows with the participants: on a LAN of 64 hosts and 2 cores it took 30 s and more.
+  const auto limit = std::chrono::seconds(30 + n);
+  const auto deadline = Clock::now() + limit;
   while (link->states_->MatchedReaders() < n || link->setpoints_->MatchedWriters() < n) {
     if (Clock::now() > deadline)
-      return Status::Internal(fmt::format("co-simulation: only {} of {} agents matched within 30 s (logs in {})",
-                                          link->states_->MatchedReaders(), n, o.state_dir));
+      return Status::Internal(fmt::format("co-simulation: only {} of {} agents matched within {} s (logs in {})",
+                                          link->states_->MatchedReaders(), n, limit.count(), o.state_dir));
     if (Status s = link->Supervise(); !s.ok()) return s;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return link;
+}
+
+Status CosimLink::StartTrainers(const std::vector<AgentLaunch>& agents) {
+  const CosimOptions& o = options_;
+  if (o.trainers < 1 || o.trainers > kMaxCosimTrainers)
+    return Status::InvalidArgument(fmt::format("co-simulation: trainers = {} outside 1..{}", o.trainers, kMaxCosimTrainers));
+  for (int i = 0; i < o.trainers; ++i) {
+    const std::string child = o.trainers == 1 ? "trainer" : fmt::format("trainer{}", i);
+    std::vector<std::string> args{o.bin_dir + "/plugtherm-trainer", "--domain", std::to_string(o.domain_id), "--state-dir",
+                                  o.state_dir + "/" + child, "--exit-with-parent"};
+    if (o.trainers > 1) args.insert(args.end(), {"--id", child});
+    if (!o.security_dir.empty()) args.insert(args.end(), {"--security", o.security_dir});
+    if (!o.controller_config_file.empty()) args.insert(args.end(), {"--controller-config", o.controller_config_file});
+    if (!agents.empty()) args.insert(args.end(), {"--controller", control::ToString(agents.front().config.variant)});
+    trainers_.push_back(MakeChild(child, o.trainers == 1 ? "plugtherm-trainer" : "plugtherm-trainer " + child, args));
+    if (Status s = trainers_.back()->Start(); !s.ok()) return s;
+  }
+  return Status::Ok();
 }
 
 std::unique_ptr<ChildProcess> CosimLink::MakeChild(const std::string& child, const std::string& name,
@@ -179,18 +193,20 @@ Status CosimLink::ClaimStateDir(const CosimOptions& o) {
 
 CosimLink::~CosimLink() {
   for (auto& [zone, a] : agents_) a->Stop();
-  if (trainer_) trainer_->Stop();
+  for (auto& t : trainers_) t->Stop();
 }
 
 int CosimLink::restarts() const {
-  int n = trainer_ ? trainer_->restarts() : 0;
+  int n = 0;
+  for (const auto& t : trainers_) n += t->restarts();
   for (const auto& [zone, a] : agents_) n += a->restarts();
   return n;
 }
 
 Status CosimLink::Supervise() {
   if (!failure_.ok()) return failure_;
-  if (trainer_) failure_ = trainer_->Supervise();
+  for (auto& t : trainers_)
+    if (failure_.ok()) failure_ = t->Supervise();
   for (auto& [zone, a] : agents_)
     if (failure_.ok()) failure_ = a->Supervise();
   if (!failure_.ok()) failure_ = Status::Internal("co-simulation stopped: " + failure_.message());
@@ -330,7 +346,8 @@ void CosimLink::Drain() {
       if (st != latest_status_.end() && watermark_[zone] < st->second.book_seq()) done = false;
     }
     if (!Supervise().ok()) return;
-    bool failing = trainer_ && trainer_->Failing();
+    bool failing = false;
+    for (const auto& t : trainers_) failing = failing || t->Failing();
     for (const auto& [zone, agent] : agents_) failing = failing || agent->Failing();
     if (done && !failing) return;
     watermarks_->Wait(std::chrono::milliseconds(50));

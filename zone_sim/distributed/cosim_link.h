@@ -45,10 +45,15 @@ struct CosimOptions {
   // replaced by "trainer" or the zone id: e.g. "ip netns exec lan-{child}" runs every process in
   // its own network namespace. ip netns exec and env exec, so the supervised pid stays the child's.
   std::string child_prefix;
+  // Trainers splitting the zones (trainer_service/zone_assignment.h), 1..kMaxCosimTrainers. One
+  // is the child "trainer"; several are "trainer0", "trainer1", ..., each its id and state dir.
+  int trainers = 1;
   // DDS-Security folder (core/dds/security.h): the simulator joins as "sim" with every zone's
   // partition and passes --security to each child. Empty: off.
   std::string security_dir;
 };
+
+inline constexpr int kMaxCosimTrainers = 16;
 
 struct AgentLaunch {
   std::string zone_id;
@@ -99,7 +104,8 @@ class CosimLink {
   bool Refused(const Status& s);
 
   CosimOptions options_;
-  std::unique_ptr<ChildProcess> trainer_;
+  Status StartTrainers(const std::vector<AgentLaunch>& agents);
+  std::vector<std::unique_ptr<ChildProcess>> trainers_;
   std::map<std::string, std::unique_ptr<ChildProcess>> agents_;
   std::unique_ptr<dds::Node> node_;
   std::optional<dds::Writer<msg::ZoneState>> states_;
