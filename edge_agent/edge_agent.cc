@@ -361,14 +361,16 @@ void EdgeAgent::ResendAfter(int64_t contiguous_seq) {
   // Long enough for a loaded trainer to store a resent gap; a resend that was lost goes again after it.
   constexpr auto kResendPatience = std::chrono::seconds(2);
   const auto now = std::chrono::steady_clock::now();
-  int64_t from = contiguous_seq + 1;
-  if (now - resent_at_ < kResendPatience) from = std::max(from, resent_through_ + 1);
+  // Only a whole resend restarts the patience: a damped one that sent just the newest
+  // transition must not hold the gap back for good.
+  const bool damped = now - resent_at_ < kResendPatience;
+  const int64_t from = damped ? std::max(contiguous_seq, resent_through_) + 1 : contiguous_seq + 1;
   const auto& ts = cycle_->transitions();
   auto it = std::lower_bound(ts.begin(), ts.end(), from, [](const control::Transition& t, int64_t seq) { return t.seq < seq; });
   if (it == ts.end()) return;
   for (; it != ts.end(); ++it) PublishTransition(*it);
   resent_through_ = ts.back().seq;
-  resent_at_ = now;
+  if (!damped) resent_at_ = now;
 }
 
 void EdgeAgent::PublishStatus(const msg::ZoneState& state, const control::Decision& d) {

@@ -92,8 +92,8 @@ class EdgeAgent {
   void DrainWatermarks();
   // The transitions after `seq` held in memory: the step being decided may not be committed.
   // A trainer catching up publishes a watermark for each batch it stores, so within
-  // kResendPatience of a resend only what lies beyond it goes again: answering every watermark
-  // with the whole tail resent a gap quadratically (64 zones on a LAN: a storm that stalled the run).
+  // kResendPatience of a whole resend only what lies beyond it goes again: answering every
+  // watermark with the whole tail would send a gap a number of times that grows with its length.
   void ResendAfter(int64_t contiguous_seq);
   void PublishStatus(const msg::ZoneState& state, const control::Decision& d);
   void PublishTransition(const control::Transition& t);

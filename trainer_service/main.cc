@@ -27,8 +27,9 @@ int main(int argc, char** argv) {
   app.add_option("--security", config.security_dir, "DDS-Security folder, identity trainer (deploy/security/make-pki.sh)");
   app.add_option("--state-dir", config.state_dir, "where book.sqlite and models.sqlite live");
   app.add_option("--workers", config.workers, "zones trained at once")->check(CLI::Range(1, 64));
-  app.add_option("--id", config.id,
-                 "this trainer's name among the building's trainers, which split the zones between them (default: trainer)");
+  auto* id = app.add_option("--id", config.id,
+                             "this trainer's name among the building's trainers, which split the zones between them; with it the "
+                             "trainer listens a second for the others before it serves (default: trainer)");
   app.add_flag("--exit-with-parent", config.exit_with_parent, "stop when the parent process is gone (plugtherm-sim uses it)");
   std::string controller_config, variant = "nfq";
   app.add_option("--controller", variant, "the agents' learning controller: nfq, nfq-paper, pmv-rule or nfq-network")
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
                plugtherm::control::ToString(config.controller.variant), variant);
     return 2;
   }
+  if (id->count() > 0) config.settle_ms = plugtherm::trainer::kSettleMs;
   auto service = plugtherm::trainer::TrainerService::Create(config);
   if (!service.ok()) {
     plugtherm::PrintErr("plugtherm-trainer: {}\n", service.status().ToString());

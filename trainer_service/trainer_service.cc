@@ -102,11 +102,16 @@ void TrainerService::FollowPeers() {
   if (std::chrono::steady_clock::now() - started_ >= std::chrono::milliseconds(config_.settle_ms)) {
     group.push_back(config_.id);
     const std::string prefix = kTrainerPeerPrefix;
+    bool twin = false;
     for (const std::string& name : node_->PeerNames(prefix)) {
       const std::string id = name.substr(prefix.size());
-      if (id == config_.id) Log(fmt::format("another trainer is also named {}: both serve the same zones", id));
+      if (id == config_.id) twin = true;
       else group.push_back(id);
     }
+    if (twin && !twin_seen_)
+      Log(fmt::format("another participant is named {}{}: a trainer with the same --id serves the same zones "
+                      "(or this one's predecessor, until its lease ends)", prefix, config_.id));
+    twin_seen_ = twin;
     std::sort(group.begin(), group.end());
   }
   if (group == group_) return;
@@ -122,10 +127,20 @@ void TrainerService::FollowPeers() {
     // Taken over (or served since the restart): the agent resends what this book lacks.
     if (now && !served(zone, before)) PublishWatermark(zone);
   }
-  for (auto it = waiting_.begin(); it != waiting_.end();) it = Serves(it->first) ? std::next(it) : waiting_.erase(it);
+  // Requests held while settling: those of zones served here are refused now if they must be.
+  for (auto it = waiting_.begin(); it != waiting_.end();)
+    it = Serves(it->first) && (!before.empty() || !Refuse(it->second)) ? std::next(it) : waiting_.erase(it);
   std::string ids;
   for (const std::string& id : group_) ids += " " + id;
   Log(fmt::format("trainers{}: this one serves {} of the {} zones it knows", ids, serving, contiguous_.size()));
+}
+
+void TrainerService::RemindGaps() {
+  const auto now = std::chrono::steady_clock::now();
+  if (gapped_.empty() || now - last_gap_reminder_ < std::chrono::seconds(1)) return;
+  last_gap_reminder_ = now;
+  for (const std::string& zone : gapped_)
+    if (Serves(zone)) PublishWatermark(zone);
 }
 
 void TrainerService::StoreTransitions() {
@@ -156,7 +171,10 @@ void TrainerService::StoreTransitions() {
     if (c.ok()) contiguous_[zone] = *c;
     // A gap: say so at once, so the agent resends what is missing.
     auto max = book_->MaxSeq(zone);
-    if (Serves(zone) && (contiguous_[zone] != before || (max.ok() && *max > contiguous_[zone]))) PublishWatermark(zone);
+    const bool gap = max.ok() && *max > contiguous_[zone];
+    if (gap) gapped_.insert(zone);
+    else gapped_.erase(zone);
+    if (Serves(zone) && (contiguous_[zone] != before || gap)) PublishWatermark(zone);
   }
 }
 
@@ -168,8 +186,13 @@ void TrainerService::CollectRequests() {
       Log("refused " + s.message());
       continue;
     }
-    // Another trainer's zone is its to answer; while settling, every request waits.
-    if (!group_.empty() && !Serves(r.zone_id())) continue;
+    // While settling every request waits (FollowPeers then keeps this trainer's own); after,
+    // another trainer's zone is its to answer.
+    if (group_.empty()) {
+      waiting_[r.zone_id()] = r;
+      continue;
+    }
+    if (!Serves(r.zone_id())) continue;
     if (!Refuse(r)) waiting_[r.zone_id()] = r;
   }
 }
@@ -275,6 +298,7 @@ void TrainerService::Run(const std::atomic<bool>& stop) {
     transitions_->Wait(std::chrono::milliseconds(20));
     FollowPeers();
     StoreTransitions();
+    RemindGaps();
     CollectRequests();
     DispatchReady();
     // Requests still short of data: remind their agents what the book holds.

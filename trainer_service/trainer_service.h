@@ -21,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -35,6 +36,8 @@
 
 namespace plugtherm::trainer {
 
+inline constexpr int kSettleMs = 1000;
+
 struct TrainerConfig {
   int domain_id = 0;
   std::string profile_file;
@@ -46,8 +49,10 @@ struct TrainerConfig {
   // kTrainerPeerPrefix + id.
   std::string id = "trainer";
   // How long after start it listens for the other trainers before it serves any zone, so that
-  // trainers started together do not both answer a zone's first request. Requests wait meanwhile.
-  int settle_ms = 1000;
+  // trainers started together do not both answer a zone's first request; requests wait
+  // meanwhile. plugtherm-trainer sets kSettleMs when given an --id, and 0 without one (a lone
+  // trainer serves at once, as before there were several).
+  int settle_ms = 0;
   bool exit_with_parent = false;  // stop when the process that started us is gone (co-simulation)
   // The agents' learning settings (variant, network, NFQ; --controller and --controller-config,
   // the edge's loader). Requests whose LearningConfigDigest differs are refused.
@@ -72,6 +77,9 @@ class TrainerService {
   void PublishWatermark(const std::string& zone);
   // Follows the live trainers; when the set (or settling) changes, takes up the zones it now serves.
   void FollowPeers();
+  // Republishes, once a second, the watermark of each zone it serves whose book has a gap, so a
+  // gap left when the transitions stop (the end of a run) is still resent.
+  void RemindGaps();
   bool Serves(const std::string& zone) const;
   void Worker();
   void Train(const msg::TrainRequest& request, storage::TransitionsBook& book);
@@ -90,6 +98,9 @@ class TrainerService {
   std::map<std::string, int64_t> contiguous_;      // per zone, main thread only
   bool book_failing_ = false;                      // the last batch was refused (a full disk)
   std::map<std::string, msg::TrainRequest> waiting_;  // latest request per zone not yet runnable
+  std::set<std::string> gapped_;  // zones whose book holds transitions past a gap (main thread)
+  std::chrono::steady_clock::time_point last_gap_reminder_;
+  bool twin_seen_ = false;  // a participant with this trainer's own id, last time we looked
   int64_t refused_samples_ = 0;  // samples that broke their rule as received (dds::CheckReceived)
   std::vector<std::string> group_;  // live trainers' ids, sorted, this one's included; empty while settling
   std::chrono::steady_clock::time_point started_;

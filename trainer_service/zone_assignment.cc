@@ -24,7 +24,8 @@ uint64_t Score(const std::string& trainer, const std::string& zone) {
 }  // namespace
 
 Status ValidateTrainerId(const std::string& id) {
-  if (Status s = ValidateZoneId(id); !s.ok()) return Status::InvalidArgument("trainer id: " + s.message());
+  if (Status s = ValidateZoneId(id); !s.ok())
+    return Status::InvalidArgument("trainer id '" + id + "' breaks the zone-id rule (" + s.message() + ")");
   return Status::Ok();
 }
 

@@ -132,9 +132,12 @@ TEST(Node, PeersAreNamedUntilTheyLeave) {
   ASSERT_TRUE(a.ok() && b->ok() && other.ok());
   auto peers = [&] { return (*a)->PeerNames("node-test-peer/"); };
   const std::vector<std::string> just_b{"node-test-peer/b"};
-  for (int i = 0; i < 200 && peers() != just_b; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  const std::vector<std::string> just_other{"node-test-other"};
+  auto others = [&] { return (*a)->PeerNames("node-test-other"); };
+  for (int i = 0; i < 200 && (peers() != just_b || others() != just_other); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
   EXPECT_EQ(peers(), just_b);
-  EXPECT_EQ((*a)->PeerNames("node-test-other"), std::vector<std::string>{"node-test-other"});
+  EXPECT_EQ(others(), just_other);
   b.reset();  // b leaves: its participant says so as it goes
   for (int i = 0; i < 200 && !peers().empty(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
   EXPECT_TRUE(peers().empty());

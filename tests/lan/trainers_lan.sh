@@ -19,7 +19,7 @@
 # Not here: trainer1 coming back. With 68 hosts on this 2-core machine the run then slowed from
 # 2 steps a second to under 0.2 (load average 85, every agent's receive thread inside Fast DDS
 # 2.9's StatefulReader::processGapMsg on its BookWatermark reader) though trainer1's book was
-# complete again; the same return with 16 zones ran on.
+# complete again, in three runs out of three; cause not found.
 # Prints the split and the takeover time. Exit 77 (skipped) without root or network namespaces.
 set -euo pipefail
 SIM=$1 DATA=$2 OUT=$3 DOMAIN=$4
@@ -72,7 +72,6 @@ wait_step() {
     [ -n "$s" ] && ((s >= $1)) && return 0
     sleep 0.1
   done
-  echo "the run ended before step $1"
   return 1
 }
 now() { date +%s.%N; }
@@ -111,8 +110,10 @@ ip netns exec "${P}house" env FASTRTPS_DEFAULT_PROFILES_FILE="$OUT/profiles/hous
 sim_pid=$!
 echo "netns LAN with 3 trainers: $ZONES zones, $DAYS days"
 
+# The run's own words, when it stops before the script is done with it.
+run_failed() { echo "$1"; tail -20 "$OUT/run.log"; tail -n 3 "$state"/trainer*.log; exit 1; }
 status=0
-wait_step "$CUT_AT"
+wait_step "$CUT_AT" || run_failed "the run ended before step $CUT_AT"
 before0=$(groups_named trainer0 "trainer0 trainer2") before2=$(groups_named trainer2 "trainer0 trainer2")
 ip -n "${P}trainer1" link set eth0 down
 kill -9 $(trainer1_pids) 2> /dev/null || true
@@ -120,6 +121,7 @@ echo "trainer1 off the LAN and killed at step $(step_now)"
 s0=$(wait_group trainer0 "trainer0 trainer2" $((before0 + 1)) 40)
 s2=$(wait_group trainer2 "trainer0 trainer2" $((before2 + 1)) 40)
 took=$(step_now)
+[ -n "$took" ] || run_failed "zone0's book could not be read"
 echo "the survivors took trainer1's zones over within $s0 s (trainer0) and $s2 s more (trainer2), by step $took"
 [ "$s0" != none ] && [ "$s2" != none ] || status=1
 taken=$(version_after "$took")  # the first model version the survivors answer for trainer1's zones
@@ -128,11 +130,12 @@ rc=0
 wait "$sim_pid" || rc=$?
 sim_pid=
 wall=$(elapsed "$start")
-[ $rc -eq 0 ] || { echo "the run failed ($rc)"; tail -20 "$OUT/run.log"; exit 1; }
+[ $rc -eq 0 ] || run_failed "the run failed ($rc)"
 misses=$(jq .setpoint_misses "$OUT/run.json")
 [ "$misses" = 0 ] || { echo "$misses set-points missed"; status=1; }
 
-"$SIM" "${run_args[@]}" --json "$OUT/in_process.json" 2> "$OUT/in_process.log"
+"$SIM" "${run_args[@]}" --json "$OUT/in_process.json" 2> "$OUT/in_process.log" ||
+  { echo "the in-process run failed:"; tail -5 "$OUT/in_process.log"; exit 1; }
 same='del(.wall_seconds, .distributed, .restarts, .setpoint_misses, .threads)'
 if ! diff <(jq -S "$same" "$OUT/run.json") <(jq -S "$same" "$OUT/in_process.json") > "$OUT/kpi.diff"; then
   echo "the KPIs differ from the in-process run's ($OUT/kpi.diff)"

@@ -44,14 +44,16 @@ struct RunArgs {
   std::optional<int> precondition_hours;
 };
 
-// What makes two distributed runs the same run: every argument that changes a result.
+// What makes two distributed runs the same run: every argument that changes a result, and the
+// trainers, which change none but the state dir's layout (trainer, or trainer0, trainer1, ...).
 std::string RunManifest(const RunArgs& a) {
   auto absolute = [](const std::string& p) { return p.empty() ? p : std::filesystem::absolute(p).string(); };
   return fmt::format("building {}\nweather {}\ncontroller-config {}\nseason {}\ncontroller {}\ntradeoff {}\nseed {}\n"
-                     "zones {}\ndays {}\nno-energy-meter {}\ntariff {}\nprecondition-hours {}\n",
+                     "zones {}\ndays {}\nno-energy-meter {}\ntariff {}\nprecondition-hours {}\n{}",
                      absolute(a.scenario.building), absolute(a.scenario.weather), absolute(a.scenario.controller_config),
                      a.season, a.controller, a.tradeoff, a.seed, a.zones, a.days, a.no_energy_meter, a.scenario.tariff,
-                     a.precondition_hours ? std::to_string(*a.precondition_hours) : "config");
+                     a.precondition_hours ? std::to_string(*a.precondition_hours) : "config",
+                     a.trainers == 1 ? "" : fmt::format("trainers {}\n", a.trainers));
 }
 
 // What the heat pump's plate says, as a user puts it in [device] rated_power_w: its electric
