@@ -93,9 +93,14 @@ void TrainerService::PublishWatermark(const std::string& zone) {
   if (Status s = watermarks_->Write(w); !s.ok()) Log("watermark not sent: " + s.message());
 }
 
-bool TrainerService::Serves(const std::string& zone) const {
-  return !group_.empty() && OwnerOf(zone, group_) == config_.id;
+namespace {
+// Whether trainer `id` serves `zone` among `group` (empty while settling: nobody does yet).
+bool ServedBy(const std::string& id, const std::string& zone, const std::vector<std::string>& group) {
+  return !group.empty() && OwnerOf(zone, group) == id;
 }
+}  // namespace
+
+bool TrainerService::Serves(const std::string& zone) const { return ServedBy(config_.id, zone, group_); }
 
 void TrainerService::FollowPeers() {
   std::vector<std::string> group;
@@ -117,15 +122,12 @@ void TrainerService::FollowPeers() {
   if (group == group_) return;
   const std::vector<std::string> before = std::move(group_);
   group_ = std::move(group);
-  auto served = [this](const std::string& zone, const std::vector<std::string>& g) {
-    return !g.empty() && OwnerOf(zone, g) == config_.id;
-  };
   int serving = 0;
   for (const auto& [zone, seq] : contiguous_) {
-    const bool now = served(zone, group_);
+    const bool now = Serves(zone);
     serving += now;
     // Taken over (or served since the restart): the agent resends what this book lacks.
-    if (now && !served(zone, before)) PublishWatermark(zone);
+    if (now && !ServedBy(config_.id, zone, before)) PublishWatermark(zone);
   }
   // Requests held while settling: those of zones served here are refused now if they must be.
   for (auto it = waiting_.begin(); it != waiting_.end();)
