@@ -53,6 +53,7 @@ add_executable(plugtherm-sim-tests
   ../zone_sim/experiment/compare_test.cc
   ../zone_sim/experiment/run_summary_test.cc
   ../zone_sim/experiment/table1_test.cc
+  ../zone_sim/experiment/table1_record_test.cc
 )
 # The physics and the in-process runs build and test without Fast DDS: plugtherm_sim alone.
 target_link_libraries(plugtherm-sim-tests PRIVATE plugtherm_sim GTest::gtest_main)
@@ -210,10 +211,13 @@ foreach(kill_case "agent_kill_repeated default" "shm_agent_kill ${CMAKE_CURRENT_
   set_tests_properties(integration.${kill_name} PROPERTIES RUN_SERIAL TRUE TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 set_tests_properties(integration.shm_agent_kill PROPERTIES DISABLED TRUE)
-# Sweeps on a cluster: compare's runs as a Slurm job array on a single-node Slurm of this machine.
+# Sweeps on a cluster: compare's and table1's runs as a Slurm job array on a single-node Slurm of this machine.
 add_test(NAME slurm.compare_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/compare_on_slurm.sh
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_slurm_compare)
 set_tests_properties(slurm.compare_equals_in_process PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+add_test(NAME slurm.table1_equals_in_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/table1_on_slurm.sh
+  $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_slurm_table1)
+set_tests_properties(slurm.table1_equals_in_process PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 add_test(NAME integration.dashboard COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/dashboard.sh
   $<TARGET_FILE:plugtherm-sim> $<TARGET_FILE:plugtherm-dash> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_dashboard 175)
 set_tests_properties(integration.dashboard PROPERTIES RUN_SERIAL TRUE)

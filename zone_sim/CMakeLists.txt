@@ -23,6 +23,7 @@ add_library(plugtherm_sim STATIC
   experiment/objective.cc
   experiment/compare.cc
   experiment/run_summary.cc
+  experiment/table1_record.cc
   experiment/compare_report.cc
   controllers/controller_factory.cc
   controllers/nfq_zone_controller.cc
@@ -59,7 +60,7 @@ add_executable(plugtherm-sim
   cli/table1_command.cc
   cli/gnuplot.cc
   cli/compare_command.cc
-  cli/compare_on_slurm.cc
+  cli/runs_on_slurm.cc
 )
 target_compile_definitions(plugtherm-sim PRIVATE PLUGTHERM_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(plugtherm-sim PRIVATE plugtherm_sim_distributed plugtherm_sim_cluster plugtherm_toy CLI11::CLI11)

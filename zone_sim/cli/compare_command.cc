@@ -5,7 +5,7 @@
 #include <memory>
 #include <optional>
 
-#include "zone_sim/cli/compare_on_slurm.h"
+#include "zone_sim/cli/runs_on_slurm.h"
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/cli/scenario_inputs.h"
 #include "zone_sim/experiment/compare.h"
@@ -82,9 +82,14 @@ int RunCompareCommand(const CompareArgs& a) {
   o.days = a.days;
   o.threads = a.threads;
   o.progress = [](const std::string& line) { PrintErr("{}\n", line); };
-  if (a.slurm.task) return RunSlurmTask(o, a.slurm);
+  if (a.slurm.task) {
+    auto run = experiment::RunCompareJob(o, *a.slurm.task);
+    return WriteTaskResult(a.slurm, run.ok() ? Result<nlohmann::json>(experiment::SummaryToJson(*run)) : run.status());
+  }
   if (!a.slurm.dir.empty()) {
-    if (Status s = RunOnSlurm(o, a.slurm); !s.ok()) return Fail(s);
+    auto slurm = ArrayOfThisCommand(a.slurm);
+    if (!slurm.ok()) return Fail(slurm.status());
+    o.run_jobs = [slurm = *slurm](size_t runs) { return RunTasks(slurm, runs, &experiment::SummaryFromJson); };
     PrintErr("compare: {} runs as a Slurm job array in {}\n", experiment::CompareJobCount(o), a.slurm.dir);
   }
   auto r = experiment::RunCompare(o);
@@ -113,12 +118,7 @@ void RegisterCompareCommand(CLI::App& app) {
   cmd->add_option("--precondition-hours", args->precondition_hours,
                   "every controller may run the heat pump this many hours before occupancy (key precondition_hours)");
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));
-  CLI::Option* slurm = cmd->add_option("--slurm", args->slurm.dir,
-                                       "hand the runs to Slurm as one job array (sbatch), sharing this folder; the same report")
-                        ->check(plugtherm::cli::kNonEmpty);
-  cmd->add_option("--slurm-partition", args->slurm.partition, "the partition to submit to (default: the cluster's)")->needs(slurm);
-  // The array's task: the same command line and its number (set by the job's script).
-  cmd->add_option("--slurm-task", args->slurm.task, "")->needs(slurm)->check(CLI::Range(0, 1000000))->group("");
+  AddSlurmOptions(*cmd, args->slurm, "the runs");
   cmd->final_callback([args] { throw CLI::RuntimeError(RunCompareCommand(*args)); });
 }
 

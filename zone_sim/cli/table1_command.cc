@@ -8,9 +8,11 @@
 #include "core/util/cli_values.h"
 #include "zone_sim/cli/data_paths.h"
 #include "zone_sim/cli/gnuplot.h"
+#include "zone_sim/cli/runs_on_slurm.h"
 #include "zone_sim/cli/scenario_inputs.h"
 #include "zone_sim/experiment/report.h"
 #include "zone_sim/experiment/table1.h"
+#include "zone_sim/experiment/table1_record.h"
 #include "zone_sim/experiment/table1_report.h"
 #include "core/util/console.h"
 
@@ -23,6 +25,7 @@ struct Table1Args {
   uint64_t seed = 1;
   int days = 0;
   int threads = 2;
+  SlurmArgs slurm;
 };
 
 // The gnuplot script beside the figure data, then gnuplot on it; the PNGs drawn, none on failure.
@@ -65,6 +68,16 @@ int RunTable1Command(const Table1Args& a) {
   if (!inputs.ok()) return Fail(inputs.status());
   auto o = MakeOptions(a, *inputs);
   if (!o.ok()) return Fail(o.status());
+  if (a.slurm.task) {
+    auto run = experiment::RunTable1Job(*o, *a.slurm.task);
+    return WriteTaskResult(a.slurm, run.ok() ? Result<nlohmann::json>(experiment::Table1RecordToJson(*run)) : run.status());
+  }
+  if (!a.slurm.dir.empty()) {
+    auto slurm = ArrayOfThisCommand(a.slurm);
+    if (!slurm.ok()) return Fail(slurm.status());
+    o->run_jobs = [slurm = *slurm](size_t runs) { return RunTasks(slurm, runs, &experiment::Table1RecordFromJson); };
+    PrintErr("table1: {} runs as a Slurm job array in {}\n", experiment::Table1JobCount(), a.slurm.dir);
+  }
   const auto start = std::chrono::steady_clock::now();  // the experiment and its report, as the text quotes
   if (Status s = CreateOutDir(a.out); !s.ok()) return Fail(s);
   auto runs = experiment::RunTable1(*o);
@@ -91,6 +104,7 @@ void RegisterTable1Command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "seed of every random choice")->check(plugtherm::cli::kCount);
   cmd->add_option("--days", args->days, "only the first N days of each season")->check(CLI::Range(1, 92));
   cmd->add_option("--threads", args->threads, "runs in parallel")->check(CLI::Range(1, 64));
+  AddSlurmOptions(*cmd, args->slurm, "the table's runs");
   cmd->final_callback([args] { throw CLI::RuntimeError(RunTable1Command(*args)); });
 }
 

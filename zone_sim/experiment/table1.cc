@@ -67,14 +67,36 @@ void RunAll(const Table1Options& o, std::vector<Table1Run>& runs) {
   });
 }
 
+Status RunElsewhere(const Table1Options& o, std::vector<Table1Run>& runs) {
+  auto results = o.run_jobs(runs.size());
+  if (!results.ok()) return results.status();
+  if (results->size() != runs.size())
+    return Status::Internal(fmt::format("table1: {} results for {} runs", results->size(), runs.size()));
+  for (size_t i = 0; i < runs.size(); ++i) runs[i].result = std::move((*results)[i]);
+  return Status::Ok();
+}
+
 }  // namespace
 
 Result<std::vector<Table1Run>> RunTable1(const Table1Options& o) {
   std::vector<Table1Run> runs = PlanRuns();
-  RunAll(o, runs);
+  if (o.run_jobs) {
+    if (Status s = RunElsewhere(o, runs); !s.ok()) return s;
+  } else {
+    RunAll(o, runs);
+  }
   for (const Table1Run& j : runs)
     if (!j.status.ok()) return j.status;
   return runs;
+}
+
+size_t Table1JobCount() { return PlanRuns().size(); }
+
+Result<RunResult> RunTable1Job(const Table1Options& o, size_t index) {
+  const std::vector<Table1Run> runs = PlanRuns();
+  if (index >= runs.size())
+    return Status::InvalidArgument(fmt::format("table1: run {} is not one of the plan's 0..{}", index, runs.size() - 1));
+  return RunSeason(SeasonOptions(o, runs[index]));
 }
 
 size_t Table1StepsPerDay(const Table1Options& o) { return static_cast<size_t>(86400 / o.paper.period_s); }

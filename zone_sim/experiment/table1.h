@@ -44,6 +44,11 @@ struct Table1Options {
   int days = 0;     // 0: whole seasons
   int threads = 2;
   std::function<void(const std::string&)> progress;  // one line per finished run, called under a lock
+  // Where the runs happen. Empty: here, on `threads` threads. Else it is handed the plan's run
+  // count and returns every run's result in plan order, each made by RunTable1Job(options, i)
+  // elsewhere (a cluster's task, zone_sim/cluster/slurm_runner.h) and holding at least what
+  // table1_record.h carries; the report is the same.
+  std::function<Result<std::vector<RunResult>>(size_t runs)> run_jobs;
 };
 
 // One run of the table: a controller in a season at a trade-off.
@@ -60,6 +65,11 @@ struct Table1Run {
 // Every run of the table, in a fixed order (the slow learning runs first); the results do not
 // depend on options.threads. Fails with the first failing run's status.
 Result<std::vector<Table1Run>> RunTable1(const Table1Options& options);
+
+// The plan's runs, numbered 0..Table1JobCount() - 1 in RunTable1's order: the plan is fixed,
+// so a task given the same options and its number makes the run the in-process table would.
+size_t Table1JobCount();
+Result<RunResult> RunTable1Job(const Table1Options& options, size_t index);
 
 // Trajectory points per day: RunSeason steps at the controllers' period (it refuses another).
 size_t Table1StepsPerDay(const Table1Options& options);
