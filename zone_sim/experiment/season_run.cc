@@ -53,6 +53,11 @@ struct ZoneRun {
   std::optional<WrongModeDays> mode_days;
 };
 
+// A seasonal heat pump in a year runs on the side its thermostat's changeover chose.
+void FollowChangeover(ZoneRun& z) {
+  z.zone.set_mode(z.changeover->cooling() ? zone::HvacMode::kCoolingOnly : zone::HvacMode::kHeatingOnly);
+}
+
 // The warm-up weeks before scoring hold the zone in a wide comfort band, so that every controller
 // starts its scored season from the same thermal state, whatever it would have done.
 constexpr double kWarmupHeatBelowC = 20;
@@ -181,7 +186,7 @@ Result<std::vector<ZoneRun>> MakeZones(const RunOptions& o, const std::vector<Zo
     if (b.hvac.seasonal && o.season == Season::kYear) {
       ZoneRun& z = zones.back();
       z.changeover.emplace(o.changeover, kInitialC, drivers.steps.front().outdoor_c);
-      z.zone.set_mode(z.changeover->cooling() ? zone::HvacMode::kCoolingOnly : zone::HvacMode::kHeatingOnly);
+      FollowChangeover(z);
     }
   }
   return zones;
@@ -289,7 +294,7 @@ class SeasonZones final : public SteppedZones {
       if (auto pmv = config_.comfort.Pmv(r.air_c, r.relative_humidity_pct, radiant, month); pmv.ok()) c.pmv = *pmv;
     }
     z.changeover->Observe(c);
-    z.zone.set_mode(z.changeover->cooling() ? zone::HvacMode::kCoolingOnly : zone::HvacMode::kHeatingOnly);
+    FollowChangeover(z);
   }
   double PriceEurKwh(const zone::DriverStep& d) const {
     return o_.tariff != nullptr ? o_.tariff->MeanEurKwh(d.seconds_of_year, kStepSeconds) : tariff::kDefaultFlatEurKwh;
