@@ -6,6 +6,7 @@ add_library(plugtherm_core STATIC
   util/range_check.cc
   util/zone_id.cc
   util/fault_points.cc
+  util/atomic_file.cc
   comfort/pmv.cc
   tariff/tariff.cc
   learning/mlp.cc

@@ -4,7 +4,7 @@ add_library(plugtherm_mqtt STATIC mqtt/mqtt_client.cc)
 target_include_directories(plugtherm_mqtt PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(plugtherm_mqtt PUBLIC plugtherm_core PRIVATE PkgConfig::MOSQUITTO Threads::Threads)
 
-add_library(plugtherm_edge STATIC edge_agent.cc remote_retrainer.cc agent_config.cc model_acceptance.cc home_link.cc
+add_library(plugtherm_edge STATIC edge_agent.cc remote_retrainer.cc agent_config.cc model_acceptance.cc home_link.cc changeover_store.cc
   sources/reading_source.cc sources/reading_set.cc sources/running_state.cc sources/presence.cc sources/price.cc outputs/setpoint_sink.cc
   home_assistant/discovery.cc home_assistant/commands.cc home_assistant/user_settings.cc home_assistant/hvac_action.cc
   safety/safety_guard.cc)

@@ -276,6 +276,34 @@ void HomeLink::SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c)
   PublishAction(off, last_indoor_c_);
 }
 
+namespace {
+std::string ChangeoverPath(const AgentConfig& c) { return c.state_dir + "/" + kChangeoverFile; }
+}  // namespace
+
+void HomeLink::StartChangeover(const control::Observation& measured) {
+  const control::ChangeoverOptions& options = config_.home.device.changeover_options;
+  auto saved = LoadChangeoverEvidence(ChangeoverPath(config_));
+  if (!saved.ok()) log_("changeover: evidence not restored (starting afresh): " + saved.status().message());
+  // The device's own mode wins over the file: a person may have switched it while the agent was down.
+  const bool agrees = saved.ok() && *saved && (!measured.cooling || *measured.cooling == (*saved)->cooling);
+  if (agrees) {
+    changeover_.emplace(options, **saved);
+    log_(fmt::format("changeover: resumed on the {} side ({} changes so far)", changeover_->cooling() ? "cooling" : "heating",
+                     changeover_->changes()));
+  } else if (measured.cooling) {
+    changeover_.emplace(options, *measured.cooling);
+  } else {
+    changeover_.emplace(options, measured.indoor_c, measured.outdoor_c);
+  }
+}
+
+void HomeLink::SaveChangeover() {
+  const Status s = SaveChangeoverEvidence(ChangeoverPath(config_), changeover_->evidence());
+  // Each different failure once: a full disk must not fill the log every ten minutes.
+  if (!s.ok() && s.message() != last_changeover_save_error_) log_("changeover: evidence not saved: " + s.message());
+  last_changeover_save_error_ = s.ok() ? "" : s.message();
+}
+
 bool HomeLink::Cooling(LocalSeconds local_now) const {
   return changeover_ ? changeover_->cooling() : config_.controller.comfort.IsSummer(ToCivil(local_now).month);
 }
@@ -293,6 +321,7 @@ void HomeLink::ObserveForChangeover(const control::Observation& measured, const 
   r.running_s = last_running_s_;
   r.setpoint_c = d.setpoint_c;
   changeover_->Observe(r);
+  SaveChangeover();
   if (changeover_->cooling() != was_cooling)
     log_(fmt::format("changeover: {} from now on (indoor {:.1f} C, PMV {:.2f})", changeover_->cooling() ? "cooling" : "heating",
                      measured.indoor_c, d.pmv));
@@ -322,10 +351,7 @@ control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control:
     manual_c_.reset();
     SaveSettings();
   }
-  if (config_.home.device.AutoChangeover() && !changeover_) {
-    changeover_ = measured.cooling ? control::Changeover(config_.home.device.changeover_options, *measured.cooling)
-                                   : control::Changeover(config_.home.device.changeover_options, measured.indoor_c, measured.outdoor_c);
-  }
+  if (config_.home.device.AutoChangeover() && !changeover_) StartChangeover(measured);
   // A device switched between heating and cooling says which way it works while idle too, so the
   // rule's side follows the changeover.
   if (changeover_ && !obs.cooling) obs.cooling = changeover_->cooling();

@@ -20,6 +20,7 @@
 #include "core/control/decision_cycle.h"
 #include "core/dds/topics.h"
 #include "edge_agent/agent_config.h"
+#include "edge_agent/changeover_store.h"
 #include "edge_agent/home_assistant/commands.h"
 #include "edge_agent/home_assistant/user_settings.h"
 #include "edge_agent/mqtt/mqtt_client.h"
@@ -77,6 +78,11 @@ class HomeLink {
   bool Cooling(LocalSeconds local_now) const;
   // [device] changeover = "auto": the step's readings and decision to the changeover, which may
   // turn the device's mode for the next step.
+  // [device] changeover = "auto", at the first decision: resumed from the state directory's
+  // evidence unless the device reports the other side, else on the device's side, else on the
+  // weather's.
+  void StartChangeover(const control::Observation& measured);
+  void SaveChangeover();
   void ObserveForChangeover(const control::Observation& measured, const control::Decision& d, LocalSeconds local_now,
                             bool occupied);
   SetpointCommand Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,
@@ -101,9 +107,9 @@ class HomeLink {
   double cost_eur_ = 0;  // the energy of every step at its price, since the agent started
   double device_now_s_ = 0;  // the clock of a device report that carries no time of its own
   double last_running_s_ = 0;  // the device's running time in the step just ended
-  // [device] changeover = "auto": made at the first decision, on the side the device reports
-  // (it keeps its own mode across the agent's restarts), else on the weather's.
+  // [device] changeover = "auto": made at the first decision (StartChangeover).
   std::optional<control::Changeover> changeover_;
+  std::string last_changeover_save_error_;
   bool metered_ = false;  // an energy reading is configured
   std::unique_ptr<mqtt::Client> client_;
   std::vector<std::unique_ptr<SetpointSink>> sinks_;

@@ -176,7 +176,7 @@ target_link_libraries(plugtherm-crossarch PRIVATE plugtherm_core)
 
 add_executable(plugtherm-edge-tests ../edge_agent/agent_config_test.cc ../edge_agent/sources/reading_set_test.cc ../edge_agent/sources/running_state_test.cc ../edge_agent/sources/presence_test.cc ../edge_agent/sources/price_test.cc
   ../edge_agent/outputs/setpoint_sink_test.cc ../edge_agent/home_assistant/commands_test.cc
-  ../edge_agent/home_assistant/user_settings_test.cc ../edge_agent/home_assistant/hvac_action_test.cc ../edge_agent/safety/safety_guard_test.cc ../core/dds/conversions_test.cc ../core/dds/topics_test.cc
+  ../edge_agent/home_assistant/user_settings_test.cc ../edge_agent/changeover_store_test.cc ../edge_agent/home_assistant/hvac_action_test.cc ../edge_agent/safety/safety_guard_test.cc ../core/dds/conversions_test.cc ../core/dds/topics_test.cc
   ../core/dds/qos_presets_test.cc)
 target_link_libraries(plugtherm-edge-tests PRIVATE plugtherm_edge GTest::gtest_main)
 target_compile_definitions(plugtherm-edge-tests PRIVATE PLUGTHERM_EDGE_EXAMPLE="${PROJECT_SOURCE_DIR}/deploy/config/edge.example.toml"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 
 #include "core/util/range_check.h"
 
@@ -21,6 +22,23 @@ Status ValidateChangeoverOptions(const ChangeoverOptions& o) {
                       {"changeover_min_dwell_s", o.min_dwell_s, 0, 7 * 86400},
                       {"changeover_max_gap_s", o.max_gap_s, 1, 86400}});
 }
+
+Status ValidateChangeoverEvidence(const ChangeoverEvidence& e) {
+  if (Status s = CheckRanges({{"far_s", e.far_s, 0, 1e12}, {"current_s", e.current_s, 0, 1e12}}); !s.ok()) return s;
+  if (e.changes < 0) return Status::InvalidArgument(fmt::format("changes: {} is negative", e.changes));
+  if (e.changed_at && (!e.last_time || *e.changed_at > *e.last_time))
+    return Status::InvalidArgument("changed_at: after the last reading");
+  return Status::Ok();
+}
+
+Changeover::Changeover(ChangeoverOptions options, const ChangeoverEvidence& e)
+    : options_(options),
+      cooling_(e.cooling),
+      last_time_(e.last_time),
+      changed_at_(e.changed_at),
+      far_s_(e.far_s),
+      current_s_(e.current_s),
+      changes_(e.changes) {}
 
 Changeover::Changeover(ChangeoverOptions options, double first_indoor_c, double first_outdoor_c)
     : options_(options), cooling_(first_outdoor_c > first_indoor_c) {}  // a missing reading (NaN) heats: frost is the worse risk

@@ -58,6 +58,21 @@ struct ChangeoverReading {
   double setpoint_c = std::numeric_limits<double>::quiet_NaN();
 };
 
+// What a changeover has gathered: kept across an agent's restart (edge_agent/changeover_store.h),
+// so that a power cut forgets neither the evidence nor how long the side has been kept.
+struct ChangeoverEvidence {
+  bool cooling = false;
+  std::optional<LocalSeconds> last_time;   // of the last reading
+  std::optional<LocalSeconds> changed_at;  // the last change (empty: none yet)
+  double far_s = 0;                        // against the side, decayed seconds
+  double current_s = 0;                    // for it: its running seconds, decayed
+  int64_t changes = 0;
+};
+
+// Evidence no changeover gathers (seconds negative or not a number, a change after the last
+// reading, a negative count) is refused, naming the field.
+Status ValidateChangeoverEvidence(const ChangeoverEvidence& e);
+
 class Changeover {
  public:
   // Starts on the side that works against the weather: heating while it is colder outdoors than
@@ -65,6 +80,11 @@ class Changeover {
   Changeover(ChangeoverOptions options, double first_indoor_c, double first_outdoor_c);
   // Starts on a known side (the device's own mode).
   Changeover(ChangeoverOptions options, bool cooling) : options_(options), cooling_(cooling) {}
+  // Resumes where evidence that ValidateChangeoverEvidence accepts left off: the next reading
+  // decays it over the time between, as if no reading had come in that time.
+  Changeover(ChangeoverOptions options, const ChangeoverEvidence& e);
+
+  ChangeoverEvidence evidence() const { return {cooling_, last_time_, changed_at_, far_s_, current_s_, changes_}; }
 
   void Observe(const ChangeoverReading& r);
   bool cooling() const { return cooling_; }

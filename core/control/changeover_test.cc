@@ -122,5 +122,49 @@ TEST(Changeover, RefusesOptionsByName) {
   EXPECT_NE(ValidateChangeoverOptions(o).message().find("comfort_pmv"), std::string::npos);
 }
 
+// An agent restarted mid-afternoon resumes the evidence it had: it turns at the same step as
+// one that never stopped, where a changeover started afresh on the same side turns later.
+TEST(Changeover, ResumedEvidenceTurnsWhereAnUnbrokenOneDoes) {
+  ChangeoverOptions o;
+  o.evidence_s = 3000;  // five warm idle steps
+  Changeover unbroken(o, false);
+  Hold(unbroken, 0, 3 * kStep, kWarmIdle);
+  ASSERT_FALSE(unbroken.cooling());
+  const ChangeoverEvidence saved = unbroken.evidence();
+  ASSERT_TRUE(ValidateChangeoverEvidence(saved).ok());
+  ASSERT_GT(saved.far_s, 0);
+  Changeover resumed(o, saved), afresh(o, saved.cooling);
+  int64_t turned_at = -1;
+  for (int64_t t = 3 * kStep; t < 12 * kStep && turned_at < 0; t += kStep) {
+    Hold(unbroken, t, t + kStep, kWarmIdle);
+    Hold(resumed, t, t + kStep, kWarmIdle);
+    Hold(afresh, t, t + kStep, kWarmIdle);
+    ASSERT_EQ(resumed.cooling(), unbroken.cooling()) << "at " << t;
+    if (unbroken.cooling()) turned_at = t;
+  }
+  ASSERT_GT(turned_at, 0) << "the warm afternoon never turned it";
+  EXPECT_FALSE(afresh.cooling()) << "without the evidence it had, the mode turns later";
+  EXPECT_EQ(resumed.evidence().changes, 1);
+  EXPECT_EQ(resumed.evidence().changed_at, unbroken.evidence().changed_at);
+}
+
+TEST(Changeover, RefusesEvidenceNoChangeoverGathers) {
+  ChangeoverEvidence e;
+  e.far_s = NAN;
+  EXPECT_NE(ValidateChangeoverEvidence(e).message().find("far_s"), std::string::npos);
+  e = {};
+  e.current_s = -1;
+  EXPECT_NE(ValidateChangeoverEvidence(e).message().find("current_s"), std::string::npos);
+  e = {};
+  e.changes = -2;
+  EXPECT_NE(ValidateChangeoverEvidence(e).message().find("changes"), std::string::npos);
+  e = {};
+  e.last_time = 1000;
+  e.changed_at = 2000;
+  EXPECT_NE(ValidateChangeoverEvidence(e).message().find("changed_at"), std::string::npos);
+  e.changed_at = 1000;
+  EXPECT_TRUE(ValidateChangeoverEvidence(e).ok());
+}
+
 }  // namespace
 }  // namespace plugtherm::control

@@ -1,12 +1,10 @@
 #include "edge_agent/home_assistant/user_settings.h"
 
-#include <cstdio>
-#include <fcntl.h>
-#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
+
+#include "core/util/atomic_file.h"
 
 namespace plugtherm::edge {
 
@@ -41,14 +39,7 @@ Status SaveUserSettings(const std::string& path, const UserSettings& u) {
                       {"tradeoff", u.tradeoff ? nlohmann::json(*u.tradeoff) : nlohmann::json(nullptr)},
                       {"manual_c", u.manual_c ? nlohmann::json(*u.manual_c) : nlohmann::json(nullptr)},
                       {"manual_until", u.manual_until}};
-  const std::string text = j.dump() + "\n";
-  const std::string tmp = path + ".tmp";
-  const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) return Status::IoError(fmt::format("{}: cannot write", tmp));
-  const bool written = write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size()) && fsync(fd) == 0;
-  close(fd);
-  if (!written || std::rename(tmp.c_str(), path.c_str()) != 0) return Status::IoError(fmt::format("{}: cannot write", path));
-  return Status::Ok();
+  return WriteFileAtomically(path, j.dump() + "\n");
 }
 
 }  // namespace plugtherm::edge

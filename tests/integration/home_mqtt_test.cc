@@ -489,6 +489,42 @@ TEST_F(HomeMqtt, AnAutoChangeoverCoolsARoomTheSunWarmed) {
   EXPECT_NE(Log().find("changeover: cooling from now on"), std::string::npos) << Log();
 }
 
+// The changeover's evidence survives a kill -9: the restarted agent's first step goes on from
+// the warm room's evidence against heating, where one started afresh would count from nothing.
+TEST_F(HomeMqtt, AChangeoverResumesItsEvidenceAfterARestart) {
+  const std::string device = "[device]\nrunning_topic = \"test/trv\"\nrunning_field = \"running_state\"\nchangeover = \"auto\"\n"
+                             "changeover_evidence_s = 100000\n";  // never turns here
+  const auto saved = [this]() {
+    std::ifstream in(dir_ / "state" / "changeover.json");
+    return json::parse(std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}, nullptr, false);
+  };
+  StartAgent(4, device);
+  ha_->Publish("test/trv", R"({"running_state": "idle"})", true);
+  WriteSensor("in_temp_input", "30500\n");
+  for (int i = 0; i < 30 && !(saved().is_object() && saved()["far_s"].get<double>() >= 4); ++i) {
+    OutdoorReports();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  ASSERT_TRUE(saved().is_object() && saved()["far_s"].get<double>() >= 4) << saved().dump() << Log();
+  kill(agent_->pid(), SIGKILL);
+  agent_->CheckAlive(false);
+  const json at_kill = saved();
+  ASSERT_EQ(at_kill["side"], "heat") << at_kill.dump();
+  OutdoorReports();
+  StartAgent(4, device);
+  json first;
+  for (int i = 0; i < 300 && first.is_null(); ++i) {
+    if (i % 10 == 0) OutdoorReports();
+    const json now = saved();
+    if (now.is_object() && now["last_time"] != at_kill["last_time"]) first = now;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_FALSE(first.is_null()) << "the restarted agent never stepped:\n" << Log();
+  // 12 h of memory: the seconds between decay it by far less than 1 %.
+  EXPECT_GE(first["far_s"].get<double>(), 0.99 * at_kill["far_s"].get<double>()) << at_kill.dump() << " then " << first.dump();
+  EXPECT_NE(Log().find("changeover: resumed on the heating side"), std::string::npos) << Log();
+}
+
 // A Home Assistant person over mqtt_statestream: "not_home" switches the device off in hours the
 // schedule calls occupied (all of them here), "home" brings it back, nonsense is refused.
 TEST_F(HomeMqtt, APresenceSensorWinsOverTheSchedule) {
