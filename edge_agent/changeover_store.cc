@@ -1,5 +1,6 @@
 #include "edge_agent/changeover_store.h"
 
+#include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <iterator>
@@ -24,8 +25,10 @@ bool ReadOptionalTime(const nlohmann::json& j, const char* name, std::optional<L
 }  // namespace
 
 Result<std::optional<control::ChangeoverEvidence>> LoadChangeoverEvidence(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) && !ec) return std::optional<control::ChangeoverEvidence>();
   std::ifstream in(path);
-  if (!in) return std::optional<control::ChangeoverEvidence>();
+  if (ec || !in) return Status::IoError(fmt::format("{}: cannot read", path));
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   auto fail = [&](const std::string& why) { return Status::Corruption(fmt::format("{}: {}", path, why)); };

@@ -278,16 +278,28 @@ void HomeLink::SetMode(HvacMode mode, LocalSeconds local_now, double setpoint_c)
 
 namespace {
 std::string ChangeoverPath(const AgentConfig& c) { return c.state_dir + "/" + kChangeoverFile; }
+// Saved evidence older than this many of the changeover's memory time constants is not resumed.
+constexpr double kStaleChangeoverMemories = 4;
 }  // namespace
 
-void HomeLink::StartChangeover(const control::Observation& measured) {
+void HomeLink::StartChangeover(const control::Observation& measured, LocalSeconds local_now) {
   const control::ChangeoverOptions& options = config_.home.device.changeover_options;
   auto saved = LoadChangeoverEvidence(ChangeoverPath(config_));
   if (!saved.ok()) log_("changeover: evidence not restored (starting afresh): " + saved.status().message());
+  std::optional<control::ChangeoverEvidence> evidence = saved.ok() ? *saved : std::nullopt;
+  // Evidence from before a long stop (the changeover was off, the agent away for days) has decayed
+  // to nothing, and its side says nothing of today's weather.
+  if (evidence && evidence->last_time && local_now - *evidence->last_time > kStaleChangeoverMemories * options.memory_s) {
+    log_("changeover: saved evidence too old to resume; starting afresh");
+    evidence.reset();
+  }
   // The device's own mode wins over the file: a person may have switched it while the agent was down.
-  const bool agrees = saved.ok() && *saved && (!measured.cooling || *measured.cooling == (*saved)->cooling);
-  if (agrees) {
-    changeover_.emplace(options, **saved);
+  if (evidence && measured.cooling && *measured.cooling != evidence->cooling) {
+    log_(fmt::format("changeover: the device runs {}, not the saved side; starting afresh on it", *measured.cooling ? "cooling" : "heating"));
+    evidence.reset();
+  }
+  if (evidence) {
+    changeover_.emplace(options, *evidence);
     log_(fmt::format("changeover: resumed on the {} side ({} changes so far)", changeover_->cooling() ? "cooling" : "heating",
                      changeover_->changes()));
   } else if (measured.cooling) {
@@ -351,7 +363,7 @@ control::Decision HomeLink::Decide(control::DecisionCycle& cycle, const control:
     manual_c_.reset();
     SaveSettings();
   }
-  if (config_.home.device.AutoChangeover() && !changeover_) StartChangeover(measured);
+  if (config_.home.device.AutoChangeover() && !changeover_) StartChangeover(measured, local_now);
   // A device switched between heating and cooling says which way it works while idle too, so the
   // rule's side follows the changeover.
   if (changeover_ && !obs.cooling) obs.cooling = changeover_->cooling();

@@ -76,13 +76,14 @@ class HomeLink {
   // Whether the device cools at `local_now`: the changeover's side ([device] changeover = "auto"),
   // else the summer months' (ComfortAssumptions::IsSummer).
   bool Cooling(LocalSeconds local_now) const;
+  // [device] changeover = "auto", at the first decision: resumed from the state directory's
+  // evidence unless it is days old or the device runs the other side, else on the device's side,
+  // else on the weather's.
+  void StartChangeover(const control::Observation& measured, LocalSeconds local_now);
+  // The evidence to the state directory after every step, each different failure logged once.
+  void SaveChangeover();
   // [device] changeover = "auto": the step's readings and decision to the changeover, which may
   // turn the device's mode for the next step.
-  // [device] changeover = "auto", at the first decision: resumed from the state directory's
-  // evidence unless the device reports the other side, else on the device's side, else on the
-  // weather's.
-  void StartChangeover(const control::Observation& measured);
-  void SaveChangeover();
   void ObserveForChangeover(const control::Observation& measured, const control::Decision& d, LocalSeconds local_now,
                             bool occupied);
   SetpointCommand Command(double setpoint_c, bool hvac_on, int64_t step, control::SetpointSource source,

@@ -29,6 +29,7 @@ add_executable(plugtherm-unit-tests
   ../core/util/clock_test.cc
   ../core/util/state_record_test.cc
   ../core/util/zone_id_test.cc
+  ../core/util/atomic_file_test.cc
   learning/controller_learns_test.cc
   ../core/util/fault_points_test.cc
 )

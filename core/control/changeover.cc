@@ -7,6 +7,10 @@
 #include "core/util/range_check.h"
 
 namespace plugtherm::control {
+namespace {
+constexpr int64_t kMaxChangeoverChanges = 1000000000;
+constexpr LocalSeconds kLatestChangeoverTime = 10000000000;  // 2286
+}  // namespace
 
 Status ValidateChangeoverOptions(const ChangeoverOptions& o) {
   // Named as the edge's [device] keys spell them (changeover_evidence_s).
@@ -26,8 +30,14 @@ Status ValidateChangeoverOptions(const ChangeoverOptions& o) {
 Status ValidateChangeoverEvidence(const ChangeoverEvidence& e) {
   if (Status s = CheckRanges({{"far_s", e.far_s, 0, 1e12}, {"current_s", e.current_s, 0, 1e12}}); !s.ok()) return s;
   if (e.changes < 0) return Status::InvalidArgument(fmt::format("changes: {} is negative", e.changes));
-  if (e.changed_at && (!e.last_time || *e.changed_at > *e.last_time))
-    return Status::InvalidArgument("changed_at: after the last reading");
+  if (e.changes > kMaxChangeoverChanges)
+    return Status::InvalidArgument(fmt::format("changes: {} is more than {}", e.changes, kMaxChangeoverChanges));
+  // Times a clock can show (1970..2286): differences of them cannot overflow.
+  for (auto [name, t] : {std::pair{"last_time", e.last_time}, std::pair{"changed_at", e.changed_at}})
+    if (t && (*t < 0 || *t > kLatestChangeoverTime))
+      return Status::InvalidArgument(fmt::format("{}: {} is not a time in 0..{}", name, *t, kLatestChangeoverTime));
+  if (e.changed_at && !e.last_time) return Status::InvalidArgument("changed_at: a change without a reading");
+  if (e.changed_at && *e.changed_at > *e.last_time) return Status::InvalidArgument("changed_at: after the last reading");
   return Status::Ok();
 }
 
@@ -64,7 +74,9 @@ void Changeover::Observe(const ChangeoverReading& r) {
   const double keep = std::exp(-static_cast<double>(step_s) / options_.memory_s);
   far_s_ *= keep;
   current_s_ *= keep;
-  last_time_ = r.time;
+  // A clock set back (a DST change, a Pi's clock before NTP) pauses the evidence until it passes
+  // the last reading again, rather than leaving the last change in the future.
+  if (!last_time_ || r.time > *last_time_) last_time_ = r.time;
   if (cooling_ && r.indoor_c < options_.frost_c + options_.frost_margin_c) return Switch();
   if (r.ran_cooling == cooling_) current_s_ += r.running_s;
   far_s_ += Against(r) * std::min(static_cast<double>(step_s), options_.max_gap_s);

@@ -69,8 +69,8 @@ struct ChangeoverEvidence {
   int64_t changes = 0;
 };
 
-// Evidence no changeover gathers (seconds negative or not a number, a change after the last
-// reading, a negative count) is refused, naming the field.
+// Evidence no changeover gathers (seconds negative or not a number, a time outside 1970..2286,
+// a change after the last reading, a count negative or past 10^9) is refused, naming the field.
 Status ValidateChangeoverEvidence(const ChangeoverEvidence& e);
 
 class Changeover {

@@ -148,6 +148,38 @@ TEST(Changeover, ResumedEvidenceTurnsWhereAnUnbrokenOneDoes) {
   EXPECT_EQ(resumed.evidence().changed_at, unbroken.evidence().changed_at);
 }
 
+// A side kept since a change resumes its dwell: warmth inside min_dwell_s does not turn it
+// back, and the count of changes carries over.
+TEST(Changeover, ResumedEvidenceKeepsTheDwellAndTheCount) {
+  Changeover c({}, 21, 10);
+  Hold(c, 0, kHour, kHeating);
+  Hold(c, kHour, 9 * kHour, kWarmIdle);
+  ASSERT_TRUE(c.cooling());
+  const ChangeoverEvidence saved = c.evidence();
+  ASSERT_EQ(saved.changes, 1);
+  ASSERT_TRUE(saved.changed_at.has_value());
+  Changeover resumed({}, saved);
+  const Room cool_idle{true, -1.0, std::nullopt, 0, 19, 23};  // cold, the cooling idle
+  Hold(resumed, *saved.last_time + kStep, *saved.changed_at + 3 * kHour, cool_idle);
+  EXPECT_TRUE(resumed.cooling()) << "turned back inside the 4 h dwell";
+  EXPECT_EQ(resumed.changes(), 1);
+  Hold(resumed, *saved.changed_at + 3 * kHour, *saved.changed_at + 12 * kHour, cool_idle);
+  EXPECT_FALSE(resumed.cooling()) << "past the dwell the cold turns it back";
+  EXPECT_EQ(resumed.changes(), 2);
+}
+
+// A clock set back an hour after a change (a DST change): the evidence it leaves stays one a
+// restart can resume.
+TEST(Changeover, AClockSetBackLeavesEvidenceThatResumes) {
+  Changeover c({}, 21, 10);
+  Hold(c, 0, kHour, kHeating);
+  Hold(c, kHour, 9 * kHour, kWarmIdle);
+  ASSERT_EQ(c.changes(), 1);
+  const int64_t changed = *c.evidence().changed_at;
+  Hold(c, changed - kHour, changed, kWarmIdle);
+  EXPECT_TRUE(ValidateChangeoverEvidence(c.evidence()).ok()) << ValidateChangeoverEvidence(c.evidence()).message();
+}
+
 TEST(Changeover, RefusesEvidenceNoChangeoverGathers) {
   ChangeoverEvidence e;
   e.far_s = NAN;
@@ -164,6 +196,11 @@ TEST(Changeover, RefusesEvidenceNoChangeoverGathers) {
   EXPECT_NE(ValidateChangeoverEvidence(e).message().find("changed_at"), std::string::npos);
   e.changed_at = 1000;
   EXPECT_TRUE(ValidateChangeoverEvidence(e).ok());
+  e.last_time = -5;
+  EXPECT_NE(ValidateChangeoverEvidence(e).message().find("last_time"), std::string::npos);
+  e = {};
+  e.changed_at = 10;
+  EXPECT_NE(ValidateChangeoverEvidence(e).message().find("without a reading"), std::string::npos);
 }
 
 }  // namespace

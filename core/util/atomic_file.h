@@ -8,7 +8,8 @@
 
 namespace plugtherm {
 
-// IoError naming the file when any step fails (the old file, if any, is then left as it was).
+// IoError naming the file when any step fails (the old file, if any, is then left as it was,
+// and no temporary stays behind).
 Status WriteFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace plugtherm

@@ -72,7 +72,17 @@ Status RunElsewhere(const Table1Options& o, std::vector<Table1Run>& runs) {
   if (!results.ok()) return results.status();
   if (results->size() != runs.size())
     return Status::Internal(fmt::format("table1: {} results for {} runs", results->size(), runs.size()));
-  for (size_t i = 0; i < runs.size(); ++i) runs[i].result = std::move((*results)[i]);
+  for (size_t i = 0; i < runs.size(); ++i) {
+    // The figures index every run's trajectory by the season's steps: a result of another
+    // length (another plan, a truncated task) is refused, not read past its end.
+    const int days = o.days > 0 ? std::min(o.days, SeasonDays(runs[i].season)) : SeasonDays(runs[i].season);
+    const size_t steps = Table1StepsPerDay(o) * static_cast<size_t>(days);
+    if ((*results)[i].trajectory.size() != steps || (*results)[i].daily_msatd.size() != static_cast<size_t>(days))
+      return Status::Corruption(fmt::format("table1: the result of run {} ({} {}) holds {} steps and {} days, not {} and {}", i,
+                                            ToString(runs[i].season), runs[i].label, (*results)[i].trajectory.size(),
+                                            (*results)[i].daily_msatd.size(), steps, days));
+    runs[i].result = std::move((*results)[i]);
+  }
   return Status::Ok();
 }
 

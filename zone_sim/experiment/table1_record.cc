@@ -43,7 +43,7 @@ Status ReadTrajectory(const nlohmann::json& j, RunResult& r) {
   bool first = true;
   ForEachColumn([&](const char* name, double TrajectoryPoint::*field) {
     if (!status.ok()) return;
-    auto column = Numbers(*it, name, true);
+    auto column = Numbers(*it, name, field == &TrajectoryPoint::pmv);
     if (!column.ok()) { status = column.status(); return; }
     if (first) r.trajectory.resize(column->size());
     first = false;
