@@ -45,7 +45,14 @@ target_compile_definitions(plugtherm_core PUBLIC EIGEN_MPL2_ONLY)
 # time where the processor has it (learning/mlp_gradient_pass.h); it gives the portable pass's bits.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64)$")
   target_sources(plugtherm_core PRIVATE learning/mlp_gradient_pass_avx2.cc)
-  set_source_files_properties(learning/mlp_gradient_pass_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  set(avx2_pass_options -mavx2 -mno-fma)
+  # GCC reorders instructions before register allocation only when asked: this file's tanh loop
+  # (four independent packets at a time) needs their long dependency chains interleaved. Only the
+  # order of independent instructions changes, never an operation.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND avx2_pass_options -fschedule-insns -fsched-pressure)
+  endif()
+  set_source_files_properties(learning/mlp_gradient_pass_avx2.cc PROPERTIES COMPILE_OPTIONS "${avx2_pass_options}")
   set_source_files_properties(learning/mlp_gradient_pass.cc PROPERTIES COMPILE_DEFINITIONS PLUGTHERM_AVX2_PASS)
 endif()
 

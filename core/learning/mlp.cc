@@ -4,8 +4,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace plugtherm::learning {
+namespace {
+
+// `floats` zeros in `v`, from a cache line's start: the pass loads and stores its blocks and sums
+// as 16- and 32-byte vectors, and one that straddles two lines costs two accesses.
+float* ZeroedLineAligned(std::vector<float>& v, size_t floats) {
+  constexpr size_t kLine = 64 / sizeof(float);
+  v.assign(floats + kLine, 0.0f);
+  const auto misalignment = reinterpret_cast<std::uintptr_t>(v.data()) % 64 / sizeof(float);
+  return v.data() + (misalignment ? kLine - misalignment : 0);
+}
+
+}  // namespace
 
 std::vector<int> MlpShape::Widths() const {
   std::vector<int> w{inputs};
@@ -119,8 +132,8 @@ bool Mlp::KernelAvailable(Kernel kernel) {
   return false;
 }
 
-void Mlp::SquaredErrorGradient(const RowMajorMatrixXf& inputs, const Eigen::MatrixXf& targets,
-                               const Eigen::MatrixXf& mask, float scale, Workspace& ws,
+void Mlp::SquaredErrorGradient(const RowMajorMatrixXf& inputs, const RowMajorMatrixXf& targets,
+                               const RowMajorMatrixXf& mask, float scale, Workspace& ws,
                                Eigen::VectorXf& grad, Kernel kernel) const {
   const std::vector<int> widths = shape_.Widths();
   std::vector<size_t> block_offset;
@@ -140,18 +153,15 @@ void Mlp::SquaredErrorGradient(const RowMajorMatrixXf& inputs, const Eigen::Matr
   pass.block_offset = block_offset.data();
   pass.weight_offset = weight_offset.data();
   pass.bias_offset = bias_offset.data();
-  ws.activations.assign(floats, 0.0f);
-  ws.deltas.assign(floats, 0.0f);
-  ws.partial_sums.assign(static_cast<size_t>(params_.size()) * internal::kLanes, 0.0f);
   pass.params = params_.data();
   pass.inputs = inputs.data();
   pass.targets = targets.data();
   pass.mask = mask.data();
   pass.samples = inputs.cols();
   pass.scale = scale;
-  pass.activations = ws.activations.data();
-  pass.deltas = ws.deltas.data();
-  pass.sums = ws.partial_sums.data();
+  pass.activations = ZeroedLineAligned(ws.activations, floats * internal::kMaxStepBlocks);
+  pass.deltas = ZeroedLineAligned(ws.deltas, floats * internal::kMaxStepBlocks);
+  pass.sums = ZeroedLineAligned(ws.partial_sums, static_cast<size_t>(params_.size()) * internal::kLanes);
   if (kernel == Kernel::kBest) kernel = KernelAvailable(Kernel::kAvx2) ? Kernel::kAvx2 : Kernel::kPortable;
   if (kernel == Kernel::kAvx2 && KernelAvailable(Kernel::kAvx2)) internal::Avx2GradientPass(pass);
   else internal::PortableGradientPass(pass);

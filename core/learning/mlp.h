@@ -58,13 +58,13 @@ class Mlp {
 
   // Gradient, with respect to every parameter, of
   //   L = scale / 2 * sum over samples j and outputs o of mask(o, j) * (y(o, j) - targets(o, j))^2
-  // where y = Forward(inputs); mask holds 0 or 1. The inputs are row-major, each input's samples
-  // side by side, as a block reads them (the caller converts once for its many epochs). The batch is walked a block of samples at a
-  // time, forward and back through every layer while the block's activations are in the L1
-  // cache; each gradient entry sums its block contributions in a fixed order, so the result
-  // does not depend on the machine's vector width.
+  // where y = Forward(inputs); mask holds 0 or 1. Inputs, targets and mask are row-major, each
+  // row's samples side by side, as a block reads them (the caller converts once for its many
+  // epochs). The batch is walked a block of samples at a time, forward and back through every
+  // layer while the block's activations are in the L1 cache; each gradient entry sums its block
+  // contributions in a fixed order, so the result does not depend on the machine's vector width.
   struct Workspace {
-    std::vector<float> activations;  // a block's activations of every layer, input included
+    std::vector<float> activations;  // a step's (one or two blocks) of every layer, input included
     std::vector<float> deltas;       // dL/dz of every layer's output, same layout
     std::vector<float> partial_sums;
   };
@@ -75,8 +75,8 @@ class Mlp {
   // trained on the gateway equals the one the Pi would train.
   enum class Kernel { kBest, kPortable, kAvx2 };
   static bool KernelAvailable(Kernel kernel);
-  void SquaredErrorGradient(const RowMajorMatrixXf& inputs, const Eigen::MatrixXf& targets,
-                            const Eigen::MatrixXf& mask, float scale, Workspace& ws,
+  void SquaredErrorGradient(const RowMajorMatrixXf& inputs, const RowMajorMatrixXf& targets,
+                            const RowMajorMatrixXf& mask, float scale, Workspace& ws,
                             Eigen::VectorXf& parameter_gradient, Kernel kernel = Kernel::kBest) const;
 
  private:

@@ -18,6 +18,9 @@ inline constexpr int kBlock = 32;
 // registers, scalar on ARMv6).
 inline constexpr int kLanes = 8;
 static_assert(kBlock % kLanes == 0);
+// Blocks a pass may carry through the network at once, side by side (the AVX2 pass takes two):
+// activations and deltas hold that many.
+inline constexpr int kMaxStepBlocks = 2;
 
 struct GradientPass {
   int layers = 0;
@@ -27,11 +30,11 @@ struct GradientPass {
   const std::ptrdiff_t* bias_offset = nullptr;
   const float* params = nullptr;
   const float* inputs = nullptr;   // row-major, inputs x samples
-  const float* targets = nullptr;  // column-major, outputs x samples
+  const float* targets = nullptr;  // row-major, outputs x samples
   const float* mask = nullptr;     // the same
   std::ptrdiff_t samples = 0;
   float scale = 1;
-  float* activations = nullptr;    // one block of every width
+  float* activations = nullptr;    // kMaxStepBlocks blocks of every width
   float* deltas = nullptr;         // the same
   float* sums = nullptr;           // kLanes per parameter, accumulated into
 };

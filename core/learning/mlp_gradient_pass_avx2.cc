@@ -14,11 +14,25 @@
 namespace {
 
 // Eigen's tanh on 8 lanes: the same rational approximation, operation for operation, as the
-// portable pass's 4 lanes, so each lane rounds alike.
+// portable pass's 4 lanes, so each lane rounds alike. Four packets at a time (count is a multiple
+// of kBlock): one packet's tanh is a chain of some twenty dependent steps, and one packet after
+// another fills the scheduler with steps waiting on their own results; four side by side, which
+// GCC interleaves when it schedules before register allocation (core/CMakeLists.txt), keep the
+// multipliers busy.
 void TanhInPlace(float* x, int count) {
   using Eigen::internal::Packet8f;
-  for (int i = 0; i < count; i += 8)
-    Eigen::internal::pstoreu(x + i, Eigen::internal::ptanh(Eigen::internal::ploadu<Packet8f>(x + i)));
+  using Eigen::internal::ploadu;
+  using Eigen::internal::pstoreu;
+  using Eigen::internal::ptanh;
+  static_assert(plugtherm::learning::internal::kBlock % 32 == 0);
+  for (int i = 0; i < count; i += 32) {
+    const Packet8f a = ptanh(ploadu<Packet8f>(x + i)), b = ptanh(ploadu<Packet8f>(x + i + 8));
+    const Packet8f c = ptanh(ploadu<Packet8f>(x + i + 16)), d = ptanh(ploadu<Packet8f>(x + i + 24));
+    pstoreu(x + i, a);
+    pstoreu(x + i + 8, b);
+    pstoreu(x + i + 16, c);
+    pstoreu(x + i + 24, d);
+  }
 }
 
 }  // namespace

@@ -93,26 +93,29 @@ TEST(Mlp, SquaredErrorGradientIgnoresMaskedOutputs) {
 }
 
 // The AVX2 pass must give the portable pass's bits (mlp.h: a model trained on the gateway equals
-// the one the Pi would train): both shapes the presets use, a batch that ends inside a block, a
-// mask with holes.
+// the one the Pi would train): both shapes the presets use, a mask with holes, and batches that
+// end inside a lone block (13), inside a step of two blocks (45, 1013) and on a step's edge (96:
+// the AVX2 pass takes two blocks at a time, the portable one one).
 TEST(Mlp, EveryKernelGivesTheSameBits) {
   if (!Mlp::KernelAvailable(Mlp::Kernel::kAvx2)) GTEST_SKIP() << "no AVX2 pass on this machine";
-  for (const MlpShape& shape : {MlpShape{4, {10, 10}, 3}, MlpShape{8, {10, 10}, 1}, MlpShape{5, {17}, 2}}) {
-    Mlp mlp(shape);
-    Random rng(11);
-    mlp.InitializeRandom(rng);
-    const int n = 1000 + 13;
-    const Mlp::RowMajorMatrixXf x = Eigen::MatrixXf::Random(shape.inputs, n) * 3.0f;
-    const Eigen::MatrixXf target = Eigen::MatrixXf::Random(shape.outputs, n);
-    const Eigen::MatrixXf mask = (Eigen::MatrixXf::Random(shape.outputs, n).array() > 0).cast<float>();
-    Mlp::Workspace ws;
-    Eigen::VectorXf portable, avx2;
-    mlp.SquaredErrorGradient(x, target, mask, 1.0f / n, ws, portable, Mlp::Kernel::kPortable);
-    mlp.SquaredErrorGradient(x, target, mask, 1.0f / n, ws, avx2, Mlp::Kernel::kAvx2);
-    ASSERT_EQ(portable.size(), avx2.size());
-    for (Eigen::Index i = 0; i < portable.size(); ++i)
-      EXPECT_EQ(std::bit_cast<uint32_t>(portable[i]), std::bit_cast<uint32_t>(avx2[i])) << "parameter " << i;
-  }
+  for (const MlpShape& shape : {MlpShape{4, {10, 10}, 3}, MlpShape{8, {10, 10}, 1}, MlpShape{5, {17}, 2}})
+    for (const int n : {13, 45, 96, 1000 + 13}) {
+      Mlp mlp(shape);
+      Random rng(11);
+      mlp.InitializeRandom(rng);
+      const Mlp::RowMajorMatrixXf x = Eigen::MatrixXf::Random(shape.inputs, n) * 3.0f;
+      const Mlp::RowMajorMatrixXf target = Eigen::MatrixXf::Random(shape.outputs, n);
+      const Mlp::RowMajorMatrixXf mask = (Eigen::MatrixXf::Random(shape.outputs, n).array() > 0).cast<float>();
+      const float scale = 1.0f / static_cast<float>(n);
+      Mlp::Workspace ws;
+      Eigen::VectorXf portable, avx2;
+      mlp.SquaredErrorGradient(x, target, mask, scale, ws, portable, Mlp::Kernel::kPortable);
+      mlp.SquaredErrorGradient(x, target, mask, scale, ws, avx2, Mlp::Kernel::kAvx2);
+      ASSERT_EQ(portable.size(), avx2.size());
+      for (Eigen::Index i = 0; i < portable.size(); ++i)
+        EXPECT_EQ(std::bit_cast<uint32_t>(portable[i]), std::bit_cast<uint32_t>(avx2[i]))
+            << n << " samples, parameter " << i;
+    }
 }
 
 // The action-as-input network's three Q values share the features' part of the first layer; each

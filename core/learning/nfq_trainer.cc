@@ -100,7 +100,7 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   const Batch batch = ToBatch(samples, model.feature_count());
   model.FitInputScaling(batch.states);
   const Mlp::RowMajorMatrixXf x = model.FitInputs(batch.states, batch.actions);
-  const Eigen::MatrixXf mask = model.FitMask(batch.actions);
+  const Mlp::RowMajorMatrixXf mask = model.FitMask(batch.actions);
   const Eigen::Index n = x.cols();
   const float inv_n = 1.0f / static_cast<float>(n);
 
@@ -108,7 +108,7 @@ RetrainStats NfqTrainer::Retrain(QModel& model, const std::vector<TrainingSample
   Rprop rprop(mlp.parameters().size(), config_.rprop);
   Mlp::Workspace ws;
   Eigen::VectorXf gradient;
-  Eigen::MatrixXf targets(mask.rows(), n);
+  Mlp::RowMajorMatrixXf targets(mask.rows(), n);
 
   // A normalised return is a weighted mean of costs, so no target can lie below the cheapest
   // cost seen or above the terminal value; clamping keeps the bootstrap from running away on

@@ -80,8 +80,8 @@ void BM_GradientPass(benchmark::State& state) {
   mlp.InitializeRandom(rng);
   const int n = 4000;
   const learning::Mlp::RowMajorMatrixXf x = Eigen::MatrixXf::Random(cfg.network.inputs, n);
-  const Eigen::MatrixXf target = Eigen::MatrixXf::Random(cfg.network.outputs, n);
-  const Eigen::MatrixXf mask = Eigen::MatrixXf::Ones(cfg.network.outputs, n);
+  const learning::Mlp::RowMajorMatrixXf target = Eigen::MatrixXf::Random(cfg.network.outputs, n);
+  const learning::Mlp::RowMajorMatrixXf mask = Eigen::MatrixXf::Ones(cfg.network.outputs, n);
   learning::Mlp::Workspace ws;
   Eigen::VectorXf grad;
   for (auto _ : state) {
