@@ -289,7 +289,7 @@ void HomeLink::StartChangeover(const control::Observation& measured, LocalSecond
   std::optional<control::ChangeoverEvidence> evidence = saved.ok() ? *saved : std::nullopt;
   // Evidence from before a long stop (the changeover was off, the agent away for days) has decayed
   // to nothing, and its side says nothing of today's weather.
-  if (evidence && evidence->last_time && local_now - *evidence->last_time > kStaleChangeoverMemories * options.memory_s) {
+  if (evidence && evidence->last_time && static_cast<double>(local_now - *evidence->last_time) > kStaleChangeoverMemories * options.memory_s) {
     log_("changeover: saved evidence too old to resume; starting afresh");
     evidence.reset();
   }

@@ -225,7 +225,7 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   }
   if (manual_setpoint_c) {
     setpoint_c_ = config_.bounds.Clamp(*manual_setpoint_c);
-    pending_ = Pending{now, state, features, Action::kKeep, d.pmv, setpoint_c_, SetpointSource::kManual};
+    pending_ = Pending{now, state, features, Action::kKeep, d.pmv, setpoint_c_, SetpointSource::kManual, std::nullopt};
     d.setpoint_c = setpoint_c_;
     d.hvac_on = true;
     d.source = SetpointSource::kManual;

@@ -35,7 +35,7 @@ class TomlKeys {
     out = *v;
   }
   template <typename Int>
-  void Integer(const char* key, Int& out, double lo = std::numeric_limits<Int>::lowest(),
+  void Integer(const char* key, Int& out, double lo = static_cast<double>(std::numeric_limits<Int>::lowest()),
                double hi = static_cast<double>(std::numeric_limits<Int>::max())) {
     double v = static_cast<double>(out);
     Number(key, v, lo, hi);
