@@ -14,6 +14,8 @@
 
 extern char** environ;
 
+#include "core/util/atomic_file.h"
+
 namespace plugtherm::sim::cluster {
 namespace {
 
@@ -106,15 +108,7 @@ std::string ResultPath(const std::string& dir, size_t task) { return fmt::format
 Status WriteResult(const std::string& dir, size_t task, const nlohmann::json& result) {
   const TaskIds ids = CurrentTaskIds();
   const nlohmann::json j = {{"slurm_array_job_id", ids.job}, {"slurm_array_task_id", ids.task}, {"result", result}};
-  const std::string path = ResultPath(dir, task), tmp = path + ".tmp";
-  std::ofstream out(tmp);
-  out << j.dump() << "\n";
-  out.close();
-  if (!out) return Status::IoError(fmt::format("cannot write {}", tmp));
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return Status::IoError(fmt::format("cannot rename {} to {}: {}", tmp, path, ec.message()));
-  return Status::Ok();
+  return WriteFileAtomically(ResultPath(dir, task), j.dump() + "\n");
 }
 
 Result<std::vector<nlohmann::json>> RunArray(const SlurmOptions& o, size_t count) {
