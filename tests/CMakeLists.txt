@@ -266,11 +266,11 @@ foreach(lan_case "lan 208" "discovery_client 211")
   set_tests_properties(lan.${lan_profile}.partition-beyond-lease PROPERTIES RUN_SERIAL TRUE TIMEOUT 240
     SKIP_RETURN_CODE 77 ENVIRONMENT "LAN_DAYS=16;LAN_CUT_MIN_S=25")
 endforeach()
-# Three trainers for 64 zones, one killed and off the LAN for a simulated day: its zones move to
-# the survivors and back, and no transition is lost (tests/lan/trainers_lan.sh).
+# Three trainers for 64 zones, one killed and off the LAN for a simulated day, then back: its zones
+# move to the survivors and back to it, and no transition is lost (tests/lan/trainers_lan.sh).
 add_test(NAME lan.trainers.takeover COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lan/trainers_lan.sh $<TARGET_FILE:plugtherm-sim>
   ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_lan_trainers 150)
-set_tests_properties(lan.trainers.takeover PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(lan.trainers.takeover PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
 # A slow and lossy link: every host's way out held (netns_lan.sh says how much for each fault) by
 # plugtherm-delay-queue on NFQUEUE, which needs libnetfilter-queue; without it tc netem, where the
 # kernel has sch_netem, or skipped.

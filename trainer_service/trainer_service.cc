@@ -145,6 +145,14 @@ void TrainerService::RemindGaps() {
     if (Serves(zone)) PublishWatermark(zone);
 }
 
+void TrainerService::RepeatWatermarks() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_repeat_ < kWatermarkRepeat) return;
+  last_repeat_ = now;
+  for (const auto& [zone, seq] : contiguous_)
+    if (Serves(zone)) PublishWatermark(zone);
+}
+
 void TrainerService::StoreTransitions() {
   std::vector<control::Transition> batch;
   msg::Transition m;
@@ -301,6 +309,7 @@ void TrainerService::Run(const std::atomic<bool>& stop) {
     FollowPeers();
     StoreTransitions();
     RemindGaps();
+    RepeatWatermarks();
     CollectRequests();
     DispatchReady();
     // Requests still short of data: remind their agents what the book holds.

@@ -37,6 +37,9 @@
 namespace plugtherm::trainer {
 
 inline constexpr int kSettleMs = 1000;
+// How often every served zone's watermark goes out again (TrainerService::RepeatWatermarks):
+// an agent that matched late waits at most this long to hear it.
+inline constexpr std::chrono::seconds kWatermarkRepeat{2};
 
 struct TrainerConfig {
   int domain_id = 0;
@@ -80,6 +83,10 @@ class TrainerService {
   // Republishes, once a second, the watermark of each zone it serves whose book has a gap, so a
   // gap left when the transitions stop (the end of a run) is still resent.
   void RemindGaps();
+  // Republishes the watermark of every zone it serves each kWatermarkRepeat. Watermarks are
+  // volatile (core/dds/topics.h), so this is how an agent that matched after the last change
+  // (a restart, a trainer that came back, a book that was lost) hears where its zone stands.
+  void RepeatWatermarks();
   bool Serves(const std::string& zone) const;
   void Worker();
   void Train(const msg::TrainRequest& request, storage::TransitionsBook& book);
@@ -100,6 +107,7 @@ class TrainerService {
   std::map<std::string, msg::TrainRequest> waiting_;  // latest request per zone not yet runnable
   std::set<std::string> gapped_;  // zones whose book holds transitions past a gap (main thread)
   std::chrono::steady_clock::time_point last_gap_reminder_;
+  std::chrono::steady_clock::time_point last_repeat_;
   bool twin_seen_ = false;  // a participant with this trainer's own id, last time we looked
   int64_t refused_samples_ = 0;  // samples that broke their rule as received (dds::CheckReceived)
   std::vector<std::string> group_;  // live trainers' ids, sorted, this one's included; empty while settling

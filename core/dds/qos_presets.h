@@ -10,12 +10,12 @@
 namespace plugtherm::dds {
 
 enum class QosPreset {
-  kLatestState,   // ZoneState: reliable, volatile, keep last 1 per zone
+  kLatestState,   // ZoneState, BookWatermark: reliable, volatile, keep last 1 per zone
   kCommand,       // Setpoint: reliable, volatile, keep last 1 (a stale command must not replay),
                   // with the node's command deadline (NodeOptions::command_deadline_ms)
   kTrainingData,  // Transition: reliable, volatile, keep all (bounded per zone)
   kRequest,       // TrainRequest, TrainRefusal: reliable, volatile, keep last 1 per zone
-  kLatched,       // ModelUpdate, AgentStatus, BookWatermark: reliable, transient local, keep last 1
+  kLatched,       // ModelUpdate, AgentStatus: reliable, transient local, keep last 1
 };
 
 const char* ToString(QosPreset p);

@@ -36,7 +36,11 @@ PLUGTHERM_TOPIC(TrainRequest, "train_request", QosPreset::kRequest);
 PLUGTHERM_TOPIC(TrainRefusal, "train_refusal", QosPreset::kRequest);
 PLUGTHERM_TOPIC(ModelUpdate, "model_update", QosPreset::kLatched);
 PLUGTHERM_TOPIC(AgentStatus, "agent_status", QosPreset::kLatched);
-PLUGTHERM_TOPIC(BookWatermark, "book_watermark", QosPreset::kLatched);
+// Not latched: a reader matching a transient-local writer again (a trainer back after its lease)
+// is sent a GAP for every sequence number that writer ever replaced, and Fast DDS 2.9 walks each
+// one (StatefulReader::processGapMsg); 64 agents doing so stalled a 64-zone run from 1.4 steps a
+// second to 0.1. The trainer repeats every served zone's watermark instead (kWatermarkRepeat).
+PLUGTHERM_TOPIC(BookWatermark, "book_watermark", QosPreset::kLatestState);
 
 #undef PLUGTHERM_TOPIC
 

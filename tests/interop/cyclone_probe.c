@@ -402,7 +402,7 @@ static int RunEdge(Node* n, const char* zone, const char* other, int32_t state_r
   e.zone = zone;
   e.other = other;
   e.states = Writer(n, &plugtherm_msg_ZoneState_desc, "plugtherm/zone_state", kLatestState);
-  e.marks = Writer(n, &plugtherm_msg_BookWatermark_desc, "plugtherm/book_watermark", kLatched);
+  e.marks = Writer(n, &plugtherm_msg_BookWatermark_desc, "plugtherm/book_watermark", kLatestState);
   e.refusals = Writer(n, &plugtherm_msg_TrainRefusal_desc, "plugtherm/train_refusal", kRequest);
   e.models = Writer(n, &plugtherm_msg_ModelUpdate_desc, "plugtherm/model_update", kLatched);
   e.setpoints = Reader(n, &plugtherm_msg_Setpoint_desc, "plugtherm/setpoint", kCommand);
@@ -574,7 +574,7 @@ static int RunTrainer(Node* n, const char* zone, const char* other, const char* 
   Trainer t = {{zone, other}, {30, 12}, {0, 0}, 0, 0, &shape, {{0}}, {false, false}};
   dds_entity_t transitions = Writer(n, &plugtherm_msg_Transition_desc, "plugtherm/transition", kTrainingData);
   dds_entity_t requests = Writer(n, &plugtherm_msg_TrainRequest_desc, "plugtherm/train_request", kRequest);
-  dds_entity_t rd[3] = {Reader(n, &plugtherm_msg_BookWatermark_desc, "plugtherm/book_watermark", kLatched),
+  dds_entity_t rd[3] = {Reader(n, &plugtherm_msg_BookWatermark_desc, "plugtherm/book_watermark", kLatestState),
                         Reader(n, &plugtherm_msg_TrainRefusal_desc, "plugtherm/train_refusal", kRequest),
                         Reader(n, &plugtherm_msg_ModelUpdate_desc, "plugtherm/model_update", kLatched)};
   WaitForMatch(transitions, MatchedReaders, "plugtherm/transition", 30);

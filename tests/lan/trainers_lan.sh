@@ -3,29 +3,34 @@
 # --distributed run of LAN_ZONES zones (64) with --trainers 3, every process on a host of its own
 # (house: the simulator; trainer0..2; zone0..N-1: one edge agent each), deploy/dds/lan.xml on each.
 #   trainers_lan.sh SIM DATA OUT DOMAIN
-# The run starts on Friday 1 January and lasts 3 days; every agent retrains at its first step of
+# The run starts on Friday 1 January and lasts 4 days; every agent retrains at its first step of
 # each day after the first (06:00, when the office's day begins), so an agent's model version v
 # is day v's, trained at step 144 v + 36. After Saturday's (step 190) trainer1's host leaves the
-# LAN for good and its process is killed: the simulator restarts it, but on a dead link (a machine
-# that is down). Once both survivors have noticed, the next day's retrains are theirs to answer.
+# LAN and its process is killed: the simulator restarts it, but on a dead link (a machine that is
+# down). Once both survivors have noticed, Sunday's retrains are theirs to answer. After Sunday's
+# (step 340) the host comes back and trainer1 is killed again (Fast DDS 2.9 never takes up an
+# interface that was down when its participant started), so it restarts on the LAN and takes its
+# zones back for Monday.
 # Checks:
 #   - no set-point missed, and the KPIs equal the in-process run's (wall times aside);
 #   - each zone's first model came from one trainer, and every trainer served zones;
 #   - both survivors name the group without trainer1 within 40 s (lan.xml's lease is 10 s), and
 #     each of trainer1's zones got every model from then on from one survivor;
+#   - both survivors name the group of three again within 40 s of trainer1's return, and each of
+#     its zones got every model from then on from trainer1;
 #   - the zones of trainer0 and trainer2 never moved: their every model came from their trainer;
 #   - per zone, the book of the trainer that serves it at the end holds exactly the agent's
-#     transitions: 0 lost, 0 not the agent's, 0 duplicated.
-# Not here: trainer1 coming back. With 68 hosts on this 2-core machine the run then slowed from
-# 2 steps a second to under 0.2 (load average 85, every agent's receive thread inside Fast DDS
-# 2.9's StatefulReader::processGapMsg on its BookWatermark reader) though trainer1's book was
-# complete again, in three runs out of three; cause not found.
+#     transitions: 0 lost, 0 not the agent's, 0 duplicated (for trainer1's zones, what it missed
+#     while it was away came back in the agents' resends).
+# trainer1's return used to stall the run (from 2 steps a second to under 0.2: every agent's
+# receive thread in Fast DDS 2.9's StatefulReader::processGapMsg on its then transient-local
+# BookWatermark reader); the watermarks are volatile and repeated now (core/dds/topics.h).
 # Prints the split and the takeover time. Exit 77 (skipped) without root or network namespaces.
 set -euo pipefail
 SIM=$1 DATA=$2 OUT=$3 DOMAIN=$4
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 . "$SRC/tests/lan/lan_hosts.sh"
-ZONES=${LAN_ZONES:-64} DAYS=3 DAY=144 RETRAIN_AT=36 CUT_AT=190
+ZONES=${LAN_ZONES:-64} DAYS=4 DAY=144 RETRAIN_AT=36 CUT_AT=190 BACK_AT=340
 
 [ "$(id -u)" = 0 ] || { echo "skipped: network namespaces need root"; exit 77; }
 command -v ip > /dev/null || { echo "skipped: no ip (iproute2)"; exit 77; }
@@ -113,18 +118,29 @@ echo "netns LAN with 3 trainers: $ZONES zones, $DAYS days"
 # The run's own words, when it stops before the script is done with it.
 run_failed() { echo "$1"; tail -20 "$OUT/run.log"; tail -n 3 "$state"/trainer*.log; exit 1; }
 status=0
-wait_step "$CUT_AT" || run_failed "the run ended before step $CUT_AT"
-before0=$(groups_named trainer0 "trainer0 trainer2") before2=$(groups_named trainer2 "trainer0 trainer2")
-ip -n "${P}trainer1" link set eth0 down
-kill -9 $(trainer1_pids) 2> /dev/null || true
-echo "trainer1 off the LAN and killed at step $(step_now)"
-s0=$(wait_group trainer0 "trainer0 trainer2" $((before0 + 1)) 40)
-s2=$(wait_group trainer2 "trainer0 trainer2" $((before2 + 1)) 40)
-took=$(step_now)
-[ -n "$took" ] || run_failed "zone0's book could not be read"
-echo "the survivors took trainer1's zones over within $s0 s (trainer0) and $s2 s more (trainer2), by step $took"
-[ "$s0" != none ] && [ "$s2" != none ] || status=1
-taken=$(version_after "$took")  # the first model version the survivors answer for trainer1's zones
+# switch_trainer1 STEP up|down GROUP WHAT: at STEP trainer1's link goes up or down and its process
+# is killed (the simulator restarts it); waits until both survivors name GROUP and sets
+# `noticed` to the step by then.
+switch_trainer1() {
+  local n0 n2 t0 t2
+  wait_step "$1" || run_failed "the run ended before step $1"
+  n0=$(groups_named trainer0 "$3") n2=$(groups_named trainer2 "$3")
+  ip -n "${P}trainer1" link set eth0 "$2"
+  kill -9 $(trainer1_pids) 2> /dev/null || true
+  echo "trainer1 $4 at step $(step_now)"
+  t0=$(wait_group trainer0 "$3" $((n0 + 1)) 40)
+  t2=$(wait_group trainer2 "$3" $((n2 + 1)) 40)
+  noticed=$(step_now)
+  [ -n "$noticed" ] || run_failed "zone0's book could not be read"
+  echo "the survivors named $3 within $t0 s (trainer0) and $t2 s more (trainer2), by step $noticed"
+  [ "$t0" != none ] && [ "$t2" != none ] || status=1
+}
+switch_trainer1 "$CUT_AT" down "trainer0 trainer2" "off the LAN and killed"
+taken=$(version_after "$noticed")  # the first model version the survivors answer for trainer1's zones
+# Killed again on a live link: Fast DDS 2.9 never takes up an interface that was down when its
+# participant started.
+switch_trainer1 "$BACK_AT" up "trainer0 trainer1 trainer2" "back on the LAN and restarted"
+back=$(version_after "$noticed")  # the first model version trainer1 answers again
 
 rc=0
 wait "$sim_pid" || rc=$?
@@ -145,7 +161,7 @@ fi
 cols="seq, step_time, outdoor_c, solar_w_m2, indoor_rh_pct, indoor_c, action, next_outdoor_c, next_solar_w_m2,"
 cols+=" next_indoor_rh_pct, next_indoor_c, energy_kwh, pmv, next_pmv, terminal, setpoint_c"
 declare -A split
-moved=0 lost_total=0
+moved=0 returned=0 lost_total=0
 for ((i = 0; i < ZONES; i++)); do
   z=zone$i t=$(served_by "zone$i" 1)
   [[ $t =~ ^trainer[0-2]$ ]] || { echo "$z: its first model came from '$t', not from one trainer"; status=1; continue; }
@@ -154,6 +170,11 @@ for ((i = 0; i < ZONES; i++)); do
   ((versions == DAYS - 1)) || { echo "$z: $versions models, not one a day after the first"; status=1; }
   for ((v = 2; v <= versions; v++)); do
     by=$(served_by "$z" "$v") want=$t
+    if [ "$t" = trainer1 ] && ((v >= back)); then
+      [ "$by" = trainer1 ] || { echo "$z: model $v came from '$by', not from trainer1 after its return"; status=1; }
+      ((v == back)) && returned=$((returned + 1)) owner=trainer1
+      continue
+    fi
     if [ "$t" = trainer1 ] && ((v >= taken)); then
       [[ $by =~ ^trainer[02]$ ]] || { echo "$z: model $v came from '$by', not from one survivor"; status=1; }
       ((v == taken)) && moved=$((moved + 1)) owner=$by
@@ -163,7 +184,7 @@ for ((i = 0; i < ZONES; i++)); do
     [ "$by" = "$want" ] || { echo "$z: model $v came from '$by', not from $want"; status=1; }
   done
   q "$state/$z/book.sqlite" "SELECT $cols FROM transitions WHERE zone_id = '$z' ORDER BY seq" > "$OUT/$z.agent.rows"
-  [[ $owner =~ ^trainer[02]$ ]] || owner=$t
+  [[ $owner =~ ^trainer[0-2]$ ]] || owner=$t
   q "$state/$owner/book.sqlite" "SELECT $cols FROM transitions WHERE zone_id = '$z' ORDER BY seq" > "$OUT/$z.trainer.rows"
   n=$(wc -l < "$OUT/$z.agent.rows")
   lost=$(comm -23 <(sort "$OUT/$z.agent.rows") <(sort "$OUT/$z.trainer.rows") | wc -l)
@@ -179,6 +200,8 @@ echo "first models by trainer: trainer0 ${split[trainer0]:-0}, trainer1 ${split[
 for t in trainer0 trainer1 trainer2; do ((${split[$t]:-0} > 0)) || { echo "$t served no zone"; status=1; }; done
 ((moved > 0)) || { echo "no zone's model moved to a survivor"; status=1; }
 ((taken <= DAYS - 1)) || { echo "the survivors noticed after the last retrain"; status=1; }
+((returned > 0)) || { echo "no zone's model came back to trainer1"; status=1; }
+((back <= DAYS - 1)) || { echo "trainer1 came back after the last retrain"; status=1; }
 fallbacks=0
 for ((i = 0; i < ZONES; i++)); do
   z=zone$i
@@ -186,7 +209,7 @@ for ((i = 0; i < ZONES; i++)); do
   fallbacks=$((fallbacks + f))
 done
 echo "books of $ZONES zones checked against their trainer's: $lost_total transitions lost; $moved zones moved to" \
-  "the survivors from model $taken on; local fallbacks $fallbacks"
+  "the survivors from model $taken on and $returned back to trainer1 from model $back on; local fallbacks $fallbacks"
 echo "netns LAN with 3 trainers: wall ${wall} s, misses $misses, status $status"
 [ $status -eq 0 ] || tail -n 3 "$state"/trainer*.log
 exit $status
