@@ -23,6 +23,7 @@ add_library(plugtherm_core STATIC
   control/response_model.cc
   control/manual_hold.cc
   control/warm_up.cc
+  control/reversal_hold.cc
   control/changeover.cc
   control/week_schedule.cc
   control/occupant_preference.cc

@@ -18,6 +18,7 @@ add_executable(plugtherm-unit-tests
   ../core/control/occupant_preference_test.cc
   ../core/control/week_schedule_test.cc
   ../core/control/warm_up_test.cc
+  ../core/control/reversal_hold_test.cc
   ../core/control/changeover_test.cc
   ../core/control/action_selector_test.cc
   ../core/control/response_model_test.cc

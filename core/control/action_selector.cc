@@ -31,6 +31,7 @@ uint8_t PolicyActions(const ControllerConfig& config, const SelectorInput& in) {
   if (config.comfort_guard && std::fabs(in.pmv) > config.comfort_limit - config.guard_band)
     Forbid(allowed, AwayFromComfort(in.pmv));
   if (in.now < in.guard_hold_until) Forbid(allowed, in.guard_away);
+  if (in.now < in.reversal_hold_until) Forbid(allowed, in.reversal_away);
   return allowed;
 }
 

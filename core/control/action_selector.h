@@ -39,6 +39,10 @@ struct SelectorInput {
   // The guard's hold: until then no move `guard_away`.
   LocalSeconds guard_hold_until = std::numeric_limits<LocalSeconds>::min();
   Action guard_away = Action::kKeep;
+  // No move `reversal_away` before this (ControllerConfig::reversal_hold_periods): the move
+  // that would reverse the set-point's last move while its last reversal is recent.
+  LocalSeconds reversal_hold_until = std::numeric_limits<LocalSeconds>::min();
+  Action reversal_away = Action::kKeep;
   // What the learner has measured of the house's PMV response (may be untrained).
   const ResponseModel* response = nullptr;
   // What the occupants want: the PMV offset of the rule's target (control/occupant_preference.h).

@@ -54,6 +54,7 @@ ControllerConfig PresetConfig(ControllerVariant variant) {
   c.comfort_guard = true;
   c.guard_band = 0.15;
   c.guard_hold_periods = 6;
+  c.reversal_hold_periods = 10;
   c.decide_every_periods = 3;
   c.prior_days = 7;
   c.training_window_days = 28;
@@ -130,6 +131,7 @@ Status ValidateControllerConfig(const ControllerConfig& c) {
           {"comfort_penalty", c.comfort_penalty, 0, 100},
           {"guard_band", c.guard_band, 0, c.comfort_limit},
           {"guard_hold_periods", D(c.guard_hold_periods), 0, 1000},
+          {"reversal_hold_periods", D(c.reversal_hold_periods), 0, 1000},
           {"decide_every_periods", D(c.decide_every_periods), 1, 144},
           {"prior_days", D(c.prior_days), 0, kRuleAloneDays},
           {"training_window_days", D(c.training_window_days), 0, 3650},

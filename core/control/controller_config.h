@@ -76,6 +76,11 @@ struct ControllerConfig {
   // After the guard moved the set-point, the policy may not move it back away from comfort for
   // this many periods (else policy and guard take turns at the limit).
   int guard_hold_periods = 0;
+  // After a reversal (a move against the one before it, the guard's included), no other
+  // reversal for this many periods, the guard's excepted: a unit that heats and cools to one
+  // set-point otherwise swaps sides every step at the trade-off's cheap side (BESTEST 900 in
+  // Athens at tr = 1: 45 reversals a day), which short-cycles a real heat pump.
+  int reversal_hold_periods = 0;
   // The policy (and exploration) acts every this many occupied periods and keeps the set-point
   // in between; the guard acts every period. Fewer decisions, fewer reversals.
   int decide_every_periods = 1;

@@ -77,6 +77,7 @@ void ReadControllerKeys(TomlKeys& k, ControllerConfig& cc) {
   k.Get("comfort_guard", cc.comfort_guard);
   k.Get("guard_band", cc.guard_band);
   k.Get("guard_hold_periods", cc.guard_hold_periods);
+  k.Get("reversal_hold_periods", cc.reversal_hold_periods);
   k.Get("decide_every_periods", cc.decide_every_periods);
   k.Get("prior_days", cc.prior_days);
   k.Get("training_window_days", cc.training_window_days);

@@ -56,6 +56,7 @@ Result<std::unique_ptr<DecisionCycle>> DecisionCycle::Create(ControllerConfig co
     cycle->transitions_ = std::move(loaded).value();
     cycle->cost_ = ReplayCostModel(cycle->transitions_, cycle->config_.tradeoff);
     cycle->preference_ = LearnedPreference(cycle->config_, cycle->transitions_);
+    for (const Transition& t : cycle->transitions_) RememberMove(cycle->moves_, t);
     if (!cycle->transitions_.empty()) {
       cycle->next_seq_ = cycle->transitions_.back().seq + 1;
       cycle->setpoint_c_ = cycle->config_.bounds.Clamp(cycle->transitions_.back().setpoint_c);
@@ -112,6 +113,7 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
   t.source = p.source;
 
   cost_.Observe(t.energy_kwh, std::fabs(t.next_pmv));
+  RememberMove(moves_, t);
   transitions_.push_back(t);
   if (book_ != nullptr && options_.append_to_book) d.storage_status = Persist(t);
   if (options_.on_transition) options_.on_transition(t);
@@ -245,6 +247,9 @@ Decision DecisionCycle::StepWith(const Observation& obs, std::optional<double> m
   in.epsilon = epsilon_.epsilon();
   in.guard_hold_until = guard_hold_until_;
   in.guard_away = guard_away_;
+  const ReversalHold reversal = ReversalHoldAt(config_, moves_, now);
+  in.reversal_hold_until = reversal.until;
+  in.reversal_away = reversal.away;
   in.response = &response_;
   in.preference = preference_;
   in.cooling = last_cooling_;

@@ -22,6 +22,7 @@
 #include "core/control/cost_model.h"
 #include "core/control/response_model.h"
 #include "core/control/retrainer.h"
+#include "core/control/reversal_hold.h"
 #include "core/control/transition.h"
 #include "core/learning/q_model.h"
 #include "core/storage/transitions_book.h"
@@ -194,6 +195,7 @@ class DecisionCycle {
   double setpoint_c_;
   ResponseModel response_;  // refitted with every retrain, on the same transitions
   double preference_ = 0;   // LearnedPreference of the book, updated at each manual change
+  MoveMemory moves_;        // of the book, for the reversal hold
   CycleStats stats_;
 };
 

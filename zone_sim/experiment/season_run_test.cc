@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "zone_sim/experiment/objective.h"
 #include "zone_sim/weather/epw.h"
 #include "core/control/frost_protection.h"
 
@@ -262,6 +263,26 @@ TEST(SeasonRun, TheDefaultLearnsWhenToWarmUp) {
     EXPECT_LT(learnt.total.energy_kwh, 0.95 * all_hours.total.energy_kwh) << "tr " << tradeoff;
     EXPECT_LE(learnt.total.mean_abs_pmv, all_hours.total.mean_abs_pmv + 0.005) << "tr " << tradeoff;
   }
+}
+
+// BESTEST 900's ideal system heats and cools to one set-point, and at tr = 1 the rule's cheap
+// side follows the way it last ran, so near the free-floating temperature it swapped sides
+// step after step (45 reversals a day over the season). The reversal hold keeps the shipped
+// default within the 6 a day a heat pump should see; the same weeks without it flap.
+TEST(SeasonRun, AUnitThatHeatsAndCoolsDoesNotFlap) {
+  auto heavy = building::LoadBuildingSpec(kData + "/buildings/bestest900.toml");
+  ASSERT_TRUE(heavy.ok()) << heavy.status().ToString();
+  control::ControllerConfig config = control::PresetConfig(control::ControllerVariant::kNfq);
+  ASSERT_GT(config.reversal_hold_periods, 0);
+  config.tradeoff = 1;
+  RunOptions o = AthensWinter(28, "nfq", config);
+  o.building = &*heavy;
+  o.record_trajectory = true;
+  const SetpointMoves held = CountMoves(experiment::Run(o));
+  o.config.reversal_hold_periods = 0;
+  const SetpointMoves free = CountMoves(experiment::Run(o));
+  EXPECT_LE(held.reversals_per_day, 6.0) << "without the hold: " << free.reversals_per_day;
+  EXPECT_GT(free.reversals_per_day, 12.0) << "without the hold these weeks do not flap, so they test nothing";
 }
 
 // Eight winter weeks with an occupant who likes it cooler than neutral (PMV -0.4) and turns the
