@@ -28,10 +28,14 @@ bool NetworkDecidesAt(const ControllerConfig& config, LocalSeconds now) {
 // from comfort near the limit or during the guard's hold.
 uint8_t PolicyActions(const ControllerConfig& config, const SelectorInput& in) {
   uint8_t allowed = AllowedActions(config, in.setpoint_c);
-  if (config.comfort_guard && std::fabs(in.pmv) > config.comfort_limit - config.guard_band)
-    Forbid(allowed, AwayFromComfort(in.pmv));
+  const bool near_limit = config.comfort_guard && std::fabs(in.pmv) > config.comfort_limit - config.guard_band;
+  if (near_limit) Forbid(allowed, AwayFromComfort(in.pmv));
   if (in.now < in.guard_hold_until) Forbid(allowed, in.guard_away);
-  if (in.now < in.reversal_hold_until) Forbid(allowed, in.reversal_away);
+  // Near the limit a reversal toward comfort is free: held, it waits for the guard, past the
+  // limit (BESTEST 600 in Denver at tr = 1, the sun on the south glazing: 6.8 -> 8.0 % of
+  // occupied steps past the limit). Away from comfort is forbidden there anyway, so no flap.
+  const bool reversal_to_comfort = near_limit && in.reversal_away == FailsafeAction(in.pmv);
+  if (in.now < in.reversal_hold_until && !reversal_to_comfort) Forbid(allowed, in.reversal_away);
   return allowed;
 }
 

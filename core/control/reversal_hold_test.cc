@@ -85,5 +85,31 @@ TEST(ReversalHold, HoldsTheRuleButNotTheGuard) {
   EXPECT_EQ(s.source, SetpointSource::kGuard);
 }
 
+// Near the limit (within guard_band of it) a reversal toward comfort is not held: held, it
+// would wait for the guard, past the limit.
+TEST(ReversalHold, ReleasesAReversalTowardComfortNearTheLimit) {
+  ControllerConfig c = Holding();
+  c.prior_days = 3650;
+  c.tradeoff = 0;
+  ASSERT_GT(c.guard_band, 0);
+  SelectorInput in;
+  in.now = kStart + 1800;
+  in.book_empty = false;
+  in.book_first_time = kStart;
+  in.setpoint_c = 22;
+  in.reversal_hold_until = in.now + 600;
+  in.reversal_away = kDown;
+  Random rng(1);
+  in.pmv = 0.5;  // warm, outside the band: the rule's way down is held
+  EXPECT_EQ(SelectAction(c, in, rng).action, kKeep);
+  in.pmv = c.comfort_limit - c.guard_band / 2;  // in the band, not yet past the limit
+  const Selection s = SelectAction(c, in, rng);
+  EXPECT_EQ(s.action, kDown);
+  EXPECT_EQ(s.source, SetpointSource::kRule);
+  in.reversal_away = kUp;  // the cold side alike
+  in.pmv = -(c.comfort_limit - c.guard_band / 2);
+  EXPECT_EQ(SelectAction(c, in, rng).action, kUp);
+}
+
 }  // namespace
 }  // namespace plugtherm::control
