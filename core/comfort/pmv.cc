@@ -11,6 +11,14 @@ namespace {
 constexpr double kWattsPerMet = 58.15;
 constexpr double kM2KPerWattPerClo = 0.155;
 
+// std::pow with a constant exponent is a general pow call (a fifth of a decision's time);
+// these agree with it to the last bit or two, far inside the iteration's tolerance.
+double Pow4(double x) {
+  const double x2 = x * x;
+  return x2 * x2;
+}
+double FourthRoot(double x) { return std::sqrt(std::sqrt(x)); }
+
 // The domain where Annex D's program gives an answer (far wider than ISO 7730's ranges, which
 // are only flagged): indoor air from -50 to 70 C, surfaces to 110 C (a sauna's), and no negative
 // speed, clothing or work. Beyond 70 C the clothing iteration stops converging.
@@ -46,7 +54,7 @@ std::string RangeViolation(const PmvInputs& in, double vapour_pressure_pa) {
 }  // namespace
 
 double PpdFromPmv(double pmv) {
-  return 100.0 - 95.0 * std::exp(-0.03353 * std::pow(pmv, 4) - 0.2179 * pmv * pmv);
+  return 100.0 - 95.0 * std::exp(-0.03353 * Pow4(pmv) - 0.2179 * pmv * pmv);
 }
 
 Result<PmvResult> ComputePmv(const PmvInputs& in, RangePolicy policy) {
@@ -71,16 +79,16 @@ Result<PmvResult> ComputePmv(const PmvInputs& in, RangePolicy policy) {
   const double p2 = p1 * 3.96;
   const double p3 = p1 * 100.0;
   const double p4 = p1 * taa;
-  const double p5 = 308.7 - 0.028 * mw + p2 * std::pow(tra / 100.0, 4);
+  const double p5 = 308.7 - 0.028 * mw + p2 * Pow4(tra / 100.0);
   double xn = tcla / 100.0;
   double xf = tcla / 50.0;
   double hc = hcf;
   int n = 0;
   while (std::fabs(xn - xf) > 0.00015) {
     xf = (xf + xn) / 2.0;
-    const double hcn = 2.38 * std::pow(std::fabs(100.0 * xf - taa), 0.25);
+    const double hcn = 2.38 * FourthRoot(std::fabs(100.0 * xf - taa));
     hc = hcf > hcn ? hcf : hcn;
-    xn = (p5 + p4 * hc - p2 * std::pow(xf, 4)) / (100.0 + p3 * hc);
+    xn = (p5 + p4 * hc - p2 * Pow4(xf)) / (100.0 + p3 * hc);
     if (++n > 150) return Status::Internal("pmv: clothing temperature iteration did not converge");
   }
   const double tcl = 100.0 * xn - 273.0;
@@ -89,7 +97,7 @@ Result<PmvResult> ComputePmv(const PmvInputs& in, RangePolicy policy) {
   const double hl2 = mw > kWattsPerMet ? 0.42 * (mw - kWattsPerMet) : 0;  // sweating
   const double hl3 = 1.7e-5 * m * (5867.0 - pa);                          // latent respiration
   const double hl4 = 0.0014 * m * (34.0 - ta);                            // dry respiration
-  const double hl5 = 3.96 * fcl * (std::pow(xn, 4) - std::pow(tra / 100.0, 4));  // radiation
+  const double hl5 = 3.96 * fcl * (Pow4(xn) - Pow4(tra / 100.0));  // radiation
   const double hl6 = fcl * hc * (tcl - ta);                               // convection
   const double ts = 0.303 * std::exp(-0.036 * m) + 0.028;
 

@@ -17,6 +17,12 @@ namespace {
 // contract: the trainer service reproduces a request from the seed it carries.
 constexpr uint64_t kRetrainSeedStride = 1000003;
 
+// The in-memory book grows by a year of 10-minute steps at a time, not by doubling: each
+// doubling copies the whole book into pages never touched before, each a fault (BM_Decide run
+// alone: 2448 -> 1358 faults, 1.43 -> 0.95 us a decision). Reserved pages cost nothing until a
+// transition lands on them: a year is 7 MB of address space, resident only as it fills.
+constexpr size_t kBookGrowth = 365 * 144;
+
 learning::StateVector ToState(const Observation& o) {
   return {static_cast<float>(o.outdoor_c), static_cast<float>(o.solar_w_m2), static_cast<float>(o.indoor_rh_pct),
           static_cast<float>(o.indoor_c)};
@@ -114,6 +120,7 @@ bool DecisionCycle::ClosePending(const learning::StateVector& next, const learni
 
   cost_.Observe(t.energy_kwh, std::fabs(t.next_pmv));
   RememberMove(moves_, t);
+  if (transitions_.size() == transitions_.capacity()) transitions_.reserve(transitions_.size() + kBookGrowth);
   transitions_.push_back(t);
   if (book_ != nullptr && options_.append_to_book) d.storage_status = Persist(t);
   if (options_.on_transition) options_.on_transition(t);
