@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Several trainers on a LAN of network namespaces (trainer_service/zone_assignment.h): a
 # --distributed run of LAN_ZONES zones (64) with --trainers 3, every process on a host of its own
-# (house: the simulator; trainer0..2; zone0..N-1: one edge agent each), deploy/dds/lan.xml on each.
-#   trainers_lan.sh SIM DATA OUT DOMAIN
+# (house: the simulator; trainer0..2; zone0..N-1: one edge agent each), a deploy/dds profile on each.
+#   trainers_lan.sh SIM DATA OUT DOMAIN [PROFILE]
+#     PROFILE: lan (deploy/dds/lan.xml, multicast discovery) or discovery_client
+#              (deploy/dds/discovery_client.xml, through `fastdds discovery` on the house's host)
 # The run starts on Friday 1 January and lasts 4 days; every agent retrains at its first step of
 # each day after the first (06:00, when the office's day begins), so an agent's model version v
 # is day v's, trained at step 144 v + 36. After Saturday's (step 190) trainer1's host leaves the
@@ -14,7 +16,8 @@
 # Checks:
 #   - no set-point missed, and the KPIs equal the in-process run's (wall times aside);
 #   - each zone's first model came from one trainer, and every trainer served zones;
-#   - both survivors name the group without trainer1 within 40 s (lan.xml's lease is 10 s), and
+#   - both survivors name the group without trainer1 within 40 s (lan.xml's lease is 10 s, the
+#     discovery client's 20 s), and
 #     each of trainer1's zones got every model from then on from one survivor;
 #   - both survivors name the group of three again within 40 s of trainer1's return, and each of
 #     its zones got every model from then on from trainer1;
@@ -27,7 +30,7 @@
 # BookWatermark reader); the watermarks are volatile and repeated now (core/dds/topics.h).
 # Prints the split and the takeover time. Exit 77 (skipped) without root or network namespaces.
 set -euo pipefail
-SIM=$1 DATA=$2 OUT=$3 DOMAIN=$4
+SIM=$1 DATA=$2 OUT=$3 DOMAIN=$4 PROFILE=${5:-lan}
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 . "$SRC/tests/lan/lan_hosts.sh"
 ZONES=${LAN_ZONES:-64} DAYS=4 DAY=144 RETRAIN_AT=36 CUT_AT=190 BACK_AT=340
@@ -53,7 +56,14 @@ trap 'exit 143' TERM INT
 rm -rf "$OUT" && mkdir -p "$OUT/profiles"
 lan_hosts_up "$P" "${HOSTS[@]}"
 for h in "${HOSTS[@]}"; do
-  sed "s/192\.0\.2\.10/${ADDR[$h]}/" "$SRC/deploy/dds/lan.xml" > "$OUT/profiles/$h.xml"
+  case $PROFILE in
+    lan) sed "s/192\.0\.2\.10/${ADDR[$h]}/" "$SRC/deploy/dds/lan.xml" > "$OUT/profiles/$h.xml" ;;
+    discovery_client)  # the trainers as super clients (deploy/dds/discovery_super_client.xml says why)
+      file=discovery_client.xml
+      [[ $h == trainer* ]] && file=discovery_super_client.xml
+      sed "s/192\.0\.2\.1\b/${ADDR[house]}/" "$SRC/deploy/dds/$file" > "$OUT/profiles/$h.xml" ;;
+    *) echo "trainers_lan: PROFILE must be lan or discovery_client, not $PROFILE"; exit 2 ;;
+  esac
 done
 
 # Every host knows every other's MAC address: the kernel keeps one neighbour table for all its
@@ -67,6 +77,13 @@ for h in "${HOSTS[@]}"; do
     [ "$o" = "$h" ] || echo "neigh add ${ADDR[$o]} lladdr ${MAC[$o]} dev eth0 nud permanent"
   done | ip -n "$P$h" -batch -
 done
+
+# The discovery server runs beside the simulator: the host that stays up (on a real LAN, the
+# gateway), so the trainers' comings and goings are what it sees.
+if [ "$PROFILE" = discovery_client ]; then
+  command -v fastdds > /dev/null || { echo "skipped: no fastdds (the discovery server's tool)"; exit 77; }
+  ip netns exec "${P}house" fastdds discovery -i 0 -l "${ADDR[house]}" -p 11811 > "$OUT/discovery-server.log" 2>&1 &
+fi
 
 q() { sqlite3 -cmd ".timeout 2000" "$1" "$2" 2> /dev/null || true; }
 state=$OUT/run
@@ -113,7 +130,7 @@ ip netns exec "${P}house" env FASTRTPS_DEFAULT_PROFILES_FILE="$OUT/profiles/hous
   --json "$OUT/run.json" --distributed --trainers 3 --domain "$DOMAIN" --state-dir "$state" --child-prefix "$prefix" \
   2> "$OUT/run.log" &
 sim_pid=$!
-echo "netns LAN with 3 trainers: $ZONES zones, $DAYS days"
+echo "netns LAN with 3 trainers ($PROFILE): $ZONES zones, $DAYS days"
 
 # The run's own words, when it stops before the script is done with it.
 run_failed() { echo "$1"; tail -20 "$OUT/run.log"; tail -n 3 "$state"/trainer*.log; exit 1; }
@@ -210,6 +227,6 @@ for ((i = 0; i < ZONES; i++)); do
 done
 echo "books of $ZONES zones checked against their trainer's: $lost_total transitions lost; $moved zones moved to" \
   "the survivors from model $taken on and $returned back to trainer1 from model $back on; local fallbacks $fallbacks"
-echo "netns LAN with 3 trainers: wall ${wall} s, misses $misses, status $status"
+echo "netns LAN with 3 trainers ($PROFILE): wall ${wall} s, misses $misses, status $status"
 [ $status -eq 0 ] || tail -n 3 "$state"/trainer*.log
 exit $status
