@@ -121,7 +121,8 @@ cat > "$COMMON_STAGE/usr/share/doc/plugtherm-common/README.Debian" <<DOC
 plugtherm-common $VERSION
 
 /etc/plugtherm/*.xml: the Fast DDS profiles (loopback, lan, discovery_client and, for the
-trainers, discovery_super_client, tcp_edge, tcp_gateway; conffiles) that plugtherm-edge and plugtherm-trainer name in their units,
+trainers, discovery_super_client, tcp_edge, tcp_gateway; conffiles) that plugtherm-edge and
+plugtherm-trainer name in their units,
 plugtherm-dash, the command-line dashboard: plugtherm-dash list shows the agents and trainers,
 and plugtherm-pki (deploy/security/make-pki.sh): the house's DDS-Security files, and a Pi's
 enrolment (request on the Pi, sign on the gateway, install on the Pi) and revocation.

@@ -272,8 +272,9 @@ endforeach()
 add_test(NAME lan.trainers.takeover COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lan/trainers_lan.sh $<TARGET_FILE:plugtherm-sim>
   ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_lan_trainers 150)
 set_tests_properties(lan.trainers.takeover PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 SKIP_RETURN_CODE 77)
-# The same through a discovery server (deploy/dds/discovery_client.xml) beside the simulator, with
-# 48 zones: the trainers find each other, and lose and regain trainer1, through the server alone.
+# The same through a discovery server beside the simulator (the agents on discovery_client.xml, the
+# trainers on discovery_super_client.xml), with 48 zones: the trainers find each other, and lose
+# and regain trainer1, through the server alone.
 add_test(NAME lan.trainers.discovery_client COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lan/trainers_lan.sh
   $<TARGET_FILE:plugtherm-sim> ${SIM_DATA} ${CMAKE_CURRENT_BINARY_DIR}/it_lan_trainers_ds 151 discovery_client)
 set_tests_properties(lan.trainers.discovery_client PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 SKIP_RETURN_CODE 77

@@ -24,18 +24,18 @@ bool NetworkDecidesAt(const ControllerConfig& config, LocalSeconds now) {
   return (into_day / config.period_s) % config.decide_every_periods == 0;
 }
 
-// The moves the rule, the network and exploration may take: within the bounds, and none away
-// from comfort near the limit or during the guard's hold.
+// The moves the rule, the network and exploration may take: within the bounds, none away
+// from comfort near the limit or during the guard's hold, and no held reversal.
 uint8_t PolicyActions(const ControllerConfig& config, const SelectorInput& in) {
   uint8_t allowed = AllowedActions(config, in.setpoint_c);
   const bool near_limit = config.comfort_guard && std::fabs(in.pmv) > config.comfort_limit - config.guard_band;
   if (near_limit) Forbid(allowed, AwayFromComfort(in.pmv));
   if (in.now < in.guard_hold_until) Forbid(allowed, in.guard_away);
-  // Near the limit a reversal toward comfort is free: held, it waits for the guard, past the
-  // limit (BESTEST 600 in Denver at tr = 1, the sun on the south glazing: 6.8 -> 8.0 % of
-  // occupied steps past the limit). Away from comfort is forbidden there anyway, so no flap.
-  const bool reversal_to_comfort = near_limit && in.reversal_away == FailsafeAction(in.pmv);
-  if (in.now < in.reversal_hold_until && !reversal_to_comfort) Forbid(allowed, in.reversal_away);
+  // The reversal hold stops short of the guard band: there the way away from comfort is
+  // forbidden above, and a held step toward comfort would wait for the guard, past the limit
+  // (BESTEST 600 in Denver at tr = 1, the sun on the south glazing: 6.8 -> 8.0 % of occupied
+  // steps past the limit).
+  if (in.now < in.reversal_hold_until && !near_limit) Forbid(allowed, in.reversal_away);
   return allowed;
 }
 

@@ -1,7 +1,7 @@
 // The reversal hold (ControllerConfig::reversal_hold_periods): after the set-point reversed
 // (a move against the one before it), the move that would reverse it again is forbidden until
 // reversal_hold_periods after that reversal; the guard, acting past the comfort limit, is not
-// held. One reversal is always free, so a morning's warm-up and an afternoon's cool-down go
+// held, nor anything within the guard band (the selector, PolicyActions). One reversal is always free, so a morning's warm-up and an afternoon's cool-down go
 // through; only a run of them, a unit swapping sides step after step, is slowed.
 // What it needs of the book is folded in one transition at a time (the cycle keeps it as it
 // appends, and replays the book at start), so a restart holds the same and a step costs O(1).

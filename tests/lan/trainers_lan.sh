@@ -16,8 +16,8 @@
 # Checks:
 #   - no set-point missed, and the KPIs equal the in-process run's (wall times aside);
 #   - each zone's first model came from one trainer, and every trainer served zones;
-#   - both survivors name the group without trainer1 within 40 s (lan.xml's lease is 10 s, the
-#     discovery client's 20 s), and
+#   - both survivors name the group without trainer1 within 40 s (a trainer's lease is 10 s in
+#     lan.xml and in discovery_super_client.xml), and
 #     each of trainer1's zones got every model from then on from one survivor;
 #   - both survivors name the group of three again within 40 s of trainer1's return, and each of
 #     its zones got every model from then on from trainer1;
